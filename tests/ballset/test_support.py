@@ -131,3 +131,39 @@ def test_a_row_set_just_inside_the_memory_is_solved(monkeypatch):
     c = _case(balls=1000)  # the case file's largest row
     monkeypatch.setattr("lmguide.budget.memory_limit_bytes", lambda: 1.05 * estimate_equilibrium(c).memory_bytes)
     assert solve_equilibrium(c).balls.position_m.shape == (4000, 3)
+
+
+def _opposed_pair_on_one_line():
+    """Two rows at y = +-10 mm on one height, squeezing the block sideways (contact angle 0)."""
+    rows = [{"name": n, "y": y, "z": "-20 mm", "contact_angle": "0 deg", "direction": d, "balls": 10,
+             "ball_pitch": "5 mm"} for n, y, d in (("right", "10 mm", "+y"), ("left", "-10 mm", "-y"))]
+    return case_from_dict({
+        "name": "opposed-pair", "contact_law": "hertz", "ball": {"diameter": "4 mm"},
+        "rail": {"conformity": 0.52}, "block": {"conformity": 0.52}, "preload": {"interference": "5 um"},
+        "body": {"mass": "2 kg", "jx": 1e-3, "jy": 2e-3, "jz": 2.5e-3}, "rows": rows})
+
+
+def test_two_opposed_rows_on_one_line_are_held_by_the_contact_angle_term_alone_and_say_so():
+    """No normal resists z, pitching or the tilt about the rows' line: the equilibrium names them, and the
+    rigid modes in them are flagged. The bouncing mode is then the closed form of the P/|A| term,
+    k_z = n P / |A| with |A| = (f_r + f_b - 1) D + delta, and each ball's ratio P/(|A| k) is 2 delta/(3|A|)."""
+    c = _opposed_pair_on_one_line()
+    eq = solve_equilibrium(c)
+    (w,) = eq.warnings
+    assert w.startswith("no ball's contact normal resists +z, +ry, +rx with -y")
+    delta, dist = 5e-6, (0.52 + 0.52 - 1.0) * 4e-3 + 5e-6
+    assert f"{2 * delta / (3 * dist):.2g} of each ball's normal stiffness" in w
+    modes = rigid_modes(c, eq)
+    p = eq.balls.load_n
+    f_bounce = math.sqrt(20 * p.mean() / dist / 2.0) / (2 * math.pi)
+    i = modes.mode_names.index("bouncing")
+    assert modes.freq_hz[i] == pytest.approx(f_bounce, rel=1e-9)
+    (note,) = [n for n in modes.notes if "turning of the contact angles" in n]
+    assert f"{modes.freq_hz[i]:.4g} Hz" in note
+    assert f"{modes.freq_hz[modes.mode_names.index('yawing')]:.4g} Hz" not in note  # yaw is held by the normals
+
+
+def test_a_guide_whose_rows_oppose_every_direction_has_no_contact_angle_note():
+    c = _case(beta_deg=45.0)
+    modes = rigid_modes(c)
+    assert not any("turning of the contact angles" in n for n in modes.notes)

@@ -157,6 +157,56 @@ def _contact_angle(n2: np.ndarray) -> np.ndarray:
     return np.arctan2(np.abs(n2[:, 1]), np.abs(n2[:, 0]))
 
 
+def _aligned(vectors) -> list[np.ndarray]:
+    """An orthonormal basis of the span of ``vectors`` turned to the coordinate axes where it can be:
+    the coordinate with the largest share in the span first, then the rest of the span (so a null
+    space of z, ry and a tilt about the rows' line reads "+z", "+ry", "+rx with -y", not three mixes)."""
+    q, _ = np.linalg.qr(np.array(vectors).T)
+    out = []
+    for _ in range(q.shape[1]):
+        P = q @ q.T
+        j = int(np.argmax(np.diag(P)))
+        v = P[:, j] / np.linalg.norm(P[:, j])
+        out.append(v if v[j] > 0 else -v)
+        q = q - np.outer(v, v @ q)
+        u, sv, _ = np.linalg.svd(q, full_matrices=False)
+        q = u[:, sv > 1e-8]
+        if q.shape[1] == 0:
+            break
+    return out
+
+
+def _span(values) -> str:
+    lo, hi = float(np.min(values)), float(np.max(values))
+    return f"{lo:.2g}" if f"{lo:.2g}" == f"{hi:.2g}" else f"{lo:.2g} to {hi:.2g}"
+
+
+def _contact_angle_only(K6_normal, K6_ref, balls, load, normal, stiffness, dist) -> tuple[str, ...]:
+    """A warning naming the directions that no ball's normal resists, held by the contact-angle term alone.
+
+    Two rows squeezing the block sideways on one line, or vertical rows only, leave directions in which
+    every contact normal is perpendicular to the motion. The loaded balls still resist there, through
+    the turning of their normals (``P/|A|`` of :mod:`lmguide.ballset.forces`, a real restoring force
+    of a ball in conformal grooves), but that stiffness is each ball's load over its groove-centre
+    distance, ``P/(|A| k) = 2 delta / (3 |A|)`` of its normal stiffness ``k`` under the Hertz law: orders
+    below the normal springs', resting on the preload and load alone, and vanishing with them.
+    """
+    dofs = ELASTIC_DOFS
+    free = unsupported_directions(K6_normal[np.ix_(dofs, dofs)], K6_ref[np.ix_(dofs, dofs)])
+    if not free:
+        return ()
+    L = _scale(balls)
+    shown = _aligned([np.concatenate([v[:2], v[2:] * L]) for v in free])
+    names = tuple(dict.fromkeys(nm for v in shown for nm in _dominant(v)))
+    on = load > 0
+    ratio = load[on] / (dist[on] * stiffness[on])
+    return (f"no ball's contact normal resists {', '.join(direction_text(v) for v in shown)} "
+            f"({'; '.join(DIRECTION_WORDS[nm] for nm in names)}): the loaded balls hold the block there by the "
+            f"turning of their contact angle alone (P/|A|, {_span(ratio)} of each ball's "
+            "normal stiffness), which scales with the preload and load and vanishes with them; the modes in "
+            "these directions rest on it (rows whose normals oppose these directions would hold them)",)
+
+
 def solve_equilibrium(case: Case, load: ExternalLoad | None = None, *, balls: BallSet | None = None,
                       tol: float = 1e-10, max_iter: int = 100) -> Equilibrium:
     """Solve the block's equilibrium under ``case``'s preload and ``load`` (default: ``case.load``).
@@ -234,13 +284,13 @@ def solve_equilibrium(case: Case, load: ExternalLoad | None = None, *, balls: Ba
             f"{', '.join(direction_text(v) for v in free)} ({'; '.join(DIRECTION_WORDS[nm] for nm in names)}): "
             f"{int((p > 0).sum())} of {balls.n} balls carry load (at most {p.max():.3g} N); it is a mechanism "
             "there, not an equilibrium", names)
-    warnings = ()
+    K6_normal = tangent_stiffness(G, k[:, None, None] * (n[:, :, None] * n[:, None, :]))
+    warnings = _contact_angle_only(K6_normal, tangent_stiffness(G, T_ref), balls, p, n, k, dist)
     if balls.contacts is not None:
         i = int(np.argmax(p))
         at = f"most loaded ball, row {case.rows[int(balls.row[i])].name}, {p[i]:.4g} N"
         rail, block = balls.contacts.split(p[i], where=at)
-        warnings = rail.warnings + block.warnings
-    K6_normal = tangent_stiffness(G, k[:, None, None] * (n[:, :, None] * n[:, None, :]))
+        warnings = warnings + rail.warnings + block.warnings
     T3 = np.zeros((balls.n, 3, 3))
     T3[:, 1:, 1:] = T2
     normal3 = np.column_stack([np.zeros(balls.n), n])

@@ -39,12 +39,40 @@ def rigid_modes(case: Case, equilibrium: Equilibrium | None = None, springs: str
     M = case.body.mass_matrix
     K = eq.stiffness_matrix if springs == "tangent" else eq.normal_stiffness_matrix
     freq, shapes = solve_rigid_eigen(M, K, ELASTIC_DOFS)
+    notes = [f"{int(eq.balls.in_contact.sum())} of {len(eq.balls.row)} balls in contact; "
+             "x (translation) has no ball stiffness and is governed by friction"]
+    if springs == "tangent":
+        notes.extend(_contact_angle_notes(freq, shapes, eq))
     what = ("full tangent stiffness (normal + contact-angle change)" if springs == "tangent"
             else "linear normal springs k n n^T (as the paper's FEM I)")
     return modal_result(
         "rigid", freq, shapes, M, K, form=f"rigid body on discrete ball springs (FEM I), {what}",
-        notes=(f"{int(eq.balls.in_contact.sum())} of {len(eq.balls.row)} balls in contact; "
-               "x (translation) has no ball stiffness and is governed by friction",), case=case)
+        notes=tuple(notes), case=case)
+
+
+#: Share of a mode's strain energy in the contact-angle term above which the mode is said to rest on it.
+CONTACT_ANGLE_SHARE = 0.5
+
+
+def _contact_angle_notes(freq_hz, shapes, eq: Equilibrium) -> list[str]:
+    """A note naming the modes whose strain energy lies mostly in the contact-angle term P/|A|.
+
+    The share of mode ``v`` is ``v^T (K - K_n) v / v^T K v`` with ``K`` the full tangent stiffness and
+    ``K_n`` the normal springs alone: near 0 for a guide whose rows oppose every direction, near 1 in a
+    direction that no ball's normal resists (two rows squeezing the block on one line, vertical rows only).
+    """
+    K, Kn = eq.stiffness_matrix, eq.normal_stiffness_matrix
+    resting = []
+    for i in range(shapes.shape[1]):
+        v = shapes[:, i]
+        total = float(v @ K @ v)
+        if total > 0 and float(v @ (K - Kn) @ v) / total > CONTACT_ANGLE_SHARE:
+            resting.append(f"{freq_hz[i]:.4g} Hz")
+    if not resting:
+        return []
+    return [f"the mode(s) at {', '.join(resting)} keep more than {CONTACT_ANGLE_SHARE:.0%} of their strain energy "
+            "in the turning of the contact angles (P/|A|), not in the normal springs: they scale with the "
+            "preload and load and vanish with them"]
 
 
 MODAL_MODELS.register("rigid", rigid_modes, doc="rigid block on discrete ball springs (the paper's FEM I)")
