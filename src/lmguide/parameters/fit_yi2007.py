@@ -23,12 +23,13 @@ import numpy as np
 from ..case import RigidBody
 from ..errors import CaseError
 from ..ballset import solve_equilibrium
+from .paper_data import paper_data
 from ..modal.closed_form import closed_form_modes, paper_layout, row_stiffness_per_length
 
 __all__ = ["PAPER_THEORY_HZ", "fit_yi2007", "apply_fit"]
 
-#: Table 2, Theory column [Hz] (paper).
-PAPER_THEORY_HZ = {"rolling": 137.3, "yawing": 468.4, "pitching": 545.3, "bouncing": 1389.0, "high_rolling": 1889.0}
+#: Table 2, Theory column [Hz] (paper), from the paper's data file.
+PAPER_THEORY_HZ = paper_data().column("theory")
 
 
 def apply_fit(case, factor: float, jx: float, jy: float, jz: float, depth_shift: float):

@@ -101,8 +101,13 @@ def plot_first_mode(curve, ax=None):
     ax.axhline(curve.small_amplitude_freq_hz, color="gray", lw=0.8, ls=":",
                label=f"small amplitude {curve.small_amplitude_freq_hz:.1f} Hz")
     if getattr(curve, "case_name", "") == PAPER_CASE:
-        ax.axhspan(0, 74, color="C2", alpha=0.08, label="Table 1: 0~74 Hz (measured, paper)")
-        ax.axhline(38, color="C3", lw=0.8, label="38 Hz measured first mode (paper)")
+        from ..parameters.paper_data import paper_data
+
+        paper = paper_data()
+        lo, hi = paper.first_mode_range_hz
+        ax.axhspan(lo, hi, color="C2", alpha=0.08, label=f"Table 1: {lo:g}~{hi:g} Hz (measured, paper)")
+        ax.axhline(paper.first_mode_hz, color="C3", lw=0.8,
+                   label=f"{paper.first_mode_hz:g} Hz measured first mode (paper)")
     ax.set(xlabel="force amplitude [N]", ylabel="first-mode frequency [Hz]",
            title=f"first mode vs force level, {curve.model}, m = {curve.mass_kg} kg")
     ax.grid(alpha=0.3)

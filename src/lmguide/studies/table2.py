@@ -10,6 +10,7 @@ from ..ballset import solve_equilibrium
 from ..case import Case
 from ..modal.closed_form import closed_form_modes
 from ..modal.rigid import rigid_modes
+from ..parameters.paper_data import TABLE2_MODES, paper_data
 from .contact_angle_term import ContactAngleTerm, contact_angle_term
 from .lower_angle_condition import LowerAngleCondition, lower_angle_condition
 from .stiffness_finding import StiffnessFinding, stiffness_finding
@@ -17,16 +18,11 @@ from .stiffness_finding import StiffnessFinding, stiffness_finding
 __all__ = ["PAPER_TABLE2", "MODES", "COLUMNS", "Table2Row", "Table2", "reproduce_table2"]
 
 #: Modes of Table 2 in the paper's order.
-MODES = ("rolling", "yawing", "pitching", "bouncing", "high_rolling")
+MODES = TABLE2_MODES
 
-#: Table 2 of the paper [Hz]: experiment, Theory (Eqs 13-18), FEM I (rigid), FEM II (solid).
-PAPER_TABLE2 = {
-    "rolling": (153.0, 137.3, 136.3, 133.0),
-    "yawing": (422.0, 468.4, 502.5, 467.9),
-    "pitching": (487.0, 545.3, 585.3, 561.9),
-    "bouncing": (1190.0, 1389.0, 1388.0, 1324.0),
-    "high_rolling": (1450.0, 1889.0, 1890.0, 1728.0),
-}
+#: Table 2 of the paper [Hz]: experiment, Theory (Eqs 13-18), FEM I (rigid), FEM II (solid), read from
+#: the paper's data file (:mod:`lmguide.parameters.paper_data`).
+PAPER_TABLE2 = paper_data().table2
 
 
 #: lmguide's columns: which model and which ball springs each one uses.
