@@ -117,10 +117,15 @@ class RigidBody:
     @property
     def mass_matrix(self) -> np.ndarray:
         """6x6 rigid-body mass matrix in (x, y, z, rx, ry, rz)."""
-        M = np.zeros((6, 6))
-        M[:3, :3] = self.mass * np.eye(3)
-        M[3:, 3:] = self.inertia_matrix
-        return M
+        return rigid_mass_matrix(self.mass, self.inertia_matrix)
+
+
+def rigid_mass_matrix(mass: float, inertia) -> np.ndarray:
+    """6x6 rigid-body mass matrix about the mass centre in (x, y, z, rx, ry, rz) [kg, kg m^2]."""
+    M = np.zeros((6, 6))
+    M[:3, :3] = mass * np.eye(3)
+    M[3:, 3:] = np.asarray(inertia, dtype=float).reshape(3, 3)
+    return M
 
 
 @dataclass(frozen=True)

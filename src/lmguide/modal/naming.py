@@ -34,6 +34,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..case.model import rigid_mass_matrix
+
 __all__ = ["MODE_NAMES", "FREE_NAMES", "FREE_FREQUENCY_RATIO", "ModeName", "name_mode", "free_modes",
            "rigid_mass_matrix"]
 
@@ -77,14 +79,6 @@ class ModeName:
     purity: float
     energy_fractions: tuple[float, float, float, float, float, float]
     roll_axis_height_m: float = float("nan")
-
-
-def rigid_mass_matrix(mass: float, inertia) -> np.ndarray:
-    """6x6 rigid-body mass matrix about the mass centre [kg, kg m^2]."""
-    M = np.zeros((6, 6))
-    M[:3, :3] = mass * np.eye(3)
-    M[3:, 3:] = np.asarray(inertia, dtype=float).reshape(3, 3)
-    return M
 
 
 def name_mode(shape, mass_matrix, free: bool = False) -> ModeName:
