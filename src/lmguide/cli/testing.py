@@ -131,7 +131,7 @@ def ema(
     """Natural frequencies [Hz], damping ratios and shapes by LSCF/LSFD, poles selected automatically (per
     sub-band over wide bands) or near given frequencies (--poles); coherent FRF peaks left without a mode are listed."""
     from ..experiments.modal_testing.ema import extract_modes
-    from ..experiments.modal_testing.shape_naming import name_measured_mode
+    from ..experiments.modal_testing.measured_modes import name_measured_modes
 
     if n_modes is not None and n_modes < 1:
         raise InputError(f"got {n_modes}; --modes keeps at most this many modes and must be 1 or more "
@@ -163,7 +163,7 @@ def ema(
                               max_band_ratio=band_ratio or None)
     names = []
     if points is not None:
-        names = [name_measured_mode(modes.shapes[:, k], data.channels, points, M) for k in range(len(modes.freq_hz))]
+        names = name_measured_modes(modes, data.channels, points, M).names
     if plot is not None:
         save_figure(modes.plot(), plot, force)
     if out is not None:

@@ -70,7 +70,7 @@ def axis_modes(axis: Axis, statics: AxisStatics | None = None, springs: str = "t
     return ModalResult("axis_rigid", np.asarray(freq), tuple(n.name for n in names), shapes, names, M, K,
                        form=f"rigid table on every ball of every carriage ({springs} springs)"
                             + (" and the drive's axial spring" if axis.drive is not None else ""),
-                       notes=tuple(notes))
+                       notes=tuple(notes), spring_model=springs)
 
 
 def _elastic_modes(axis: Axis, st: AxisStatics, n_modes: int) -> ModalResult:
@@ -108,4 +108,4 @@ def _elastic_modes(axis: Axis, st: AxisStatics, n_modes: int) -> ModalResult:
                        notes=(f"{len(axis.carriages)} carriages, load case {st.load_case!r}; {beams}",
                               f"lowest {m} modes; 'rail': most kinetic energy in the rails; shapes: the table's part",
                               *(("x is free (no drive): its mode is governed by friction",) if axis.drive is None
-                                else ())))
+                                else ())), spring_model="tangent")

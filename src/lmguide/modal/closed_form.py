@@ -141,7 +141,8 @@ def closed_form_modes(case: Case, equilibrium: Equilibrium | None = None) -> Mod
     if geo is None:
         freq, shapes = solve_rigid_eigen(M6, K6, ELASTIC_DOFS)
         return modal_result("closed_form", freq, shapes, M6, K6,
-                            form="continuous rows, general layout (energy A6, eigenproblem)", notes=notes, case=case)
+                            form="continuous rows, general layout (energy A6, eigenproblem)", notes=notes, case=case,
+                            spring_model="normal")
     J = np.diag(case.body.inertia_matrix)
     res = paper_frequencies(geo, case.body.mass, *J)
     modes = []
@@ -160,7 +161,7 @@ def closed_form_modes(case: Case, equilibrium: Equilibrium | None = None) -> Mod
                  f"b = {geo.b * 1e3:.5g} mm, c1 = {geo.c1 * 1e3:.5g} mm, c2 = {geo.c2 * 1e3:.5g} mm, "
                  f"beta = {math.degrees(geo.beta):.4g} deg")
     return modal_result("closed_form", freq, shapes, M6, K6, form="Eqs. (13)-(18) with A13, A14, A16", notes=notes,
-                        case=case)
+                        case=case, spring_model="normal")
 
 
 MODAL_MODELS.register("closed-form", closed_form_modes, doc="the paper's closed form, Eqs. (13)-(18), continuous rows")

@@ -26,6 +26,9 @@ class ModalResult:
     form : which equations produced the result (e.g. "Eqs. (13)-(18)")
     notes : remarks on approximations, in words
     case : the case the modes were computed for (drawn by :meth:`plot`; not part of ``to_dict``), or None
+    spring_model : the ball springs (``tangent``: full tangent stiffness; ``normal``: ``k n n^T``)
+
+    It follows :class:`lmguide.modal.protocol.ModalModes`.
     """
 
     model: str
@@ -38,6 +41,12 @@ class ModalResult:
     form: str = ""
     notes: tuple[str, ...] = field(default_factory=tuple)
     case: object = field(default=None, repr=False, compare=False)
+    spring_model: str = ""
+
+    @property
+    def rigid_shapes(self) -> np.ndarray:
+        """(m, 6) each mode's motion at the mass centre (the rigid block's shapes, transposed)."""
+        return np.asarray(self.shapes).T
 
     def by_name(self) -> dict[str, float]:
         """Frequency [Hz] of each named mode (the lowest, where a name occurs twice)."""
@@ -49,6 +58,7 @@ class ModalResult:
     def to_dict(self) -> dict:
         return {
             "model": self.model,
+            "spring_model": self.spring_model,
             "form": self.form,
             "modes": [
                 {"mode": n.name, "freq_hz": float(f), "purity": n.purity,
@@ -85,9 +95,11 @@ def solve_rigid_eigen(M: np.ndarray, K: np.ndarray, dofs) -> tuple[np.ndarray, n
     return np.sqrt(w2) / (2 * np.pi), shapes
 
 
-def modal_result(model: str, freq_hz, shapes, M, K, form: str = "", notes=(), case=None) -> ModalResult:
+def modal_result(model: str, freq_hz, shapes, M, K, form: str = "", notes=(), case=None,
+                 spring_model: str = "") -> ModalResult:
     """Name each shape and pack a :class:`ModalResult`."""
     free = free_modes(freq_hz)
     names = tuple(name_mode(shapes[:, i], M, free=bool(free[i])) for i in range(shapes.shape[1]))
     return ModalResult(model, np.asarray(freq_hz, dtype=float), tuple(n.name for n in names),
-                       np.asarray(shapes), names, np.asarray(M), np.asarray(K), form, tuple(notes), case)
+                       np.asarray(shapes), names, np.asarray(M), np.asarray(K), form, tuple(notes), case,
+                       spring_model)

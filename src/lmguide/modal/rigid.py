@@ -47,7 +47,7 @@ def rigid_modes(case: Case, equilibrium: Equilibrium | None = None, springs: str
             else "linear normal springs k n n^T (as the paper's FEM I)")
     return modal_result(
         "rigid", freq, shapes, M, K, form=f"rigid body on discrete ball springs (FEM I), {what}",
-        notes=tuple(notes), case=case)
+        notes=tuple(notes), case=case, spring_model=springs)
 
 
 #: Share of a mode's strain energy in the contact-angle term above which the mode is said to rest on it.

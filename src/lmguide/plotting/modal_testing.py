@@ -107,3 +107,21 @@ def plot_calibration(result, title=None):
     ax.set_title(title or f"calibration of {', '.join(result.names)}", fontsize=9)
     fig.tight_layout()
     return fig
+
+
+def plot_measured_modes(result, ax=None):
+    """Bar chart of named measured frequencies [Hz], each bar shaded by its rigid-body share; returns the Axes."""
+    plt = pyplot()
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8, 4))
+    f = np.asarray(result.freq_hz, dtype=float)
+    ax.bar(range(len(f)), f, color=plt.cm.viridis(np.clip(result.rigidity, 0.0, 1.0)))
+    ax.set_xticks(range(len(f)), result.mode_names, rotation=45, ha="right", fontsize=8)
+    ax.set_yscale("log")
+    ax.set_ylabel("frequency [Hz]")
+    ax.set_title(f"measured modes ({result.parameters.method}); shade: rigid-body share of the shape")
+    for k, v in enumerate(f):
+        ax.text(k, v, f"{v:.4g}", ha="center", va="bottom", fontsize=7)
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.figure.tight_layout()
+    return ax

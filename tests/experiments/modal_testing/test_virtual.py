@@ -85,7 +85,7 @@ def test_solid_result_enters_through_its_rigid_projection():
     from lmguide.experiments.modal_testing.modal_model import modal_model
 
     q = np.eye(6)[:3] * 0.5
-    solid = SimpleNamespace(freq_hz=np.array([0.0, 150.0, 500.0]), rigid_shapes=q, free=(True, False, False),
+    solid = SimpleNamespace(model="solid", freq_hz=np.array([0.0, 150.0, 500.0]), rigid_shapes=q, free=(True, False, False),
                             flexible=(False, False, True), mode_names=("translation", "rolling", "yawing"))
     m = modal_model(solid)
     assert m.mode_names == ("rolling", "yawing")

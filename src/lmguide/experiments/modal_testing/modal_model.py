@@ -47,7 +47,7 @@ class ModalModel:
 
 def modal_model(result) -> ModalModel:
     """The :class:`ModalModel` of a rigid, closed-form or solid modal result."""
-    if hasattr(result, "rigid_shapes"):  # solid model (FEM II)
+    if result.model == "solid":  # solid model (FEM II): free and flexible modes flagged
         keep = [i for i, fr in enumerate(result.free) if not fr]
         flex = [result.mode_names[i] for i in keep if result.flexible[i]]
         note = "solid model (FEM II): modes through their rigid-body projections"
@@ -56,5 +56,5 @@ def modal_model(result) -> ModalModel:
         return ModalModel(np.asarray(result.freq_hz, dtype=float)[keep],
                           np.asarray(result.rigid_shapes, dtype=float)[keep].T,
                           tuple(result.mode_names[i] for i in keep), note)
-    return ModalModel(np.asarray(result.freq_hz, dtype=float), np.asarray(result.shapes, dtype=float),
-                      tuple(result.mode_names), f"{getattr(result, 'model', 'modal')} model: exact rigid-body modes")
+    return ModalModel(np.asarray(result.freq_hz, dtype=float), np.asarray(result.rigid_shapes, dtype=float).T,
+                      tuple(result.mode_names), f"{result.model} model: exact rigid-body modes")

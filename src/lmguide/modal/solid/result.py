@@ -76,6 +76,11 @@ class SolidModalResult:
     mesh: object = field(default=None, repr=False, compare=False)
     corner_shapes: np.ndarray | None = field(default=None, repr=False, compare=False)
 
+    @property
+    def model(self) -> str:
+        """``solid`` (the solid blocks on ball springs, FEM II): :class:`lmguide.modal.protocol.ModalModes`."""
+        return "solid"
+
     def __repr__(self) -> str:
         modes = ", ".join(f"{n} {f:.5g}" for n, f in zip(self.mode_names, self.freq_hz))
         return (f"SolidModalResult({self.case_name!r}, {self.element}, {self.spring_model} springs, "

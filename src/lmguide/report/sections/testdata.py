@@ -112,11 +112,10 @@ def render(ctx) -> SectionContent:
     items.append(Figure(_stabilization_figure(modes), f"{modes.method}; dotted lines: the modes kept."))
     names = []
     if setup is not None:
-        from ...experiments.modal_testing.shape_naming import name_measured_mode
+        from ...experiments.modal_testing.measured_modes import name_measured_modes
 
         try:
-            names = [name_measured_mode(modes.shapes[:, k], frf.channels, setup.sensors, ctx.case.body.mass_matrix)
-                     for k in range(len(modes.freq_hz))]
+            names = name_measured_modes(modes, frf.channels, setup.sensors, ctx.case.body.mass_matrix).names
         except LmguideError as exc:
             items.append(Absent(f"The test modes are not named: {exc}"))
     pairing = None
