@@ -11,7 +11,7 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from .common import print_json, resolve_case
+from .common import print_json, resolve_case, safe_output_path, save_figure
 
 console = Console(highlight=False, width=None if sys.stdout.isatty() else 120)
 
@@ -38,17 +38,34 @@ def life(
                                         "motion, fw, reliability. Default: the case's [load], all the travel."),
     json_out: bool = typer.Option(False, "--json", help="Print results as JSON on stdout (unlimited life: null "
                                   "with the reason)."),
+    plot: Optional[Path] = typer.Option(None, "--plot", help="Save a bar chart of every carriage's L10 by both "
+                                        "methods (PNG)."),
+    force: bool = typer.Option(False, "--force", help="Overwrite an existing --plot file."),
 ):
     """Rating life L10 (km, hours) and static safety fs per carriage, the vendor way (C, C0, moment ratings)
     and from the ball loads (Lundberg-Palmgren; Hertz pressure against 4200 MPa), with the preload classes."""
     from ..ratings import life_summary, read_duty
 
+    if plot is not None:
+        safe_output_path(plot, force, "--plot")
     c = resolve_case(case)
     d = read_duty(duty) if duty is not None else None
     s = life_summary(c, d)
+    if plot is not None:
+        save_figure(s.plot().figure, plot, force)
     if json_out:
         print_json(s.to_dict())
         return
+    if len(s.carriages) > 1:
+        t = Table(title=f"carriages of {escape(s.case_name)} ({escape(s.carriages[0].duty.source.split(';')[0])})")
+        for col in ("carriage", "P vendor [N]", "L10 vendor km", "fs vendor", "P balls [N]", "L10 balls km",
+                    "fs balls"):
+            t.add_column(escape(col), justify="left" if col == "carriage" else "right")
+        for cl in s.carriages:
+            t.add_row(escape(cl.name), f"{cl.vendor_equivalent_n:.4g}", _km(cl.vendor_life_m),
+                      _num(cl.vendor_static_safety, "{:.3g}"), f"{cl.ball_equivalent_n:.4g}", _km(cl.ball_life_m),
+                      _num(cl.ball_static_safety, "{:.3g}"))
+        console.print(t)
     for cl in s.carriages:
         r = cl.ratings
         console.print(f"[bold]carriage {escape(cl.name)}[/]  ({escape(cl.duty.source)}; fw {cl.duty.fw:g}, reliability "

@@ -25,8 +25,9 @@ from .reliability import A1_TABLE, reliability_factor
 from .summary import LifeSummary, life_summary
 from .static import PRESSURE_LIMIT_BALL_PA, MostLoadedBall, computed_static_rating, contact_pressures, most_loaded_ball
 from .vendor import VendorLoads, vendor_loads
+from .axis import AxisLife, axis_duty, axis_life
 
-__all__ = [
+__all__ = ["AxisLife", "axis_duty", "axis_life",
     "LoadRatings", "convert_basis", "life_exponent", "A1_TABLE", "reliability_factor",
     "Motion", "rating_life_m", "mean_load", "life_hours", "VendorLoads", "vendor_loads",
     "RowLoads", "row_loads", "relative_life", "conformity_capacity",

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..ballset import solve_equilibrium
 from ..case import Case, ExternalLoad
-from ..errors import ConvergenceError, InputError
+from ..errors import CaseError, ConvergenceError, InputError
 from .ball_loads import RowLoads, relative_life, row_loads
 from .duty import DutyCycle, single_load
 from .life import life_hours, mean_load, rating_life_m
@@ -217,5 +217,9 @@ def single_carriage_life(case: Case, duty: DutyCycle | None = None, ratings: Loa
 
     ratings = ratings_from_case(case) if ratings is None else ratings
     duty = single_load(case.load) if duty is None else duty
+    for i, lc in enumerate(duty.load_cases):
+        if lc.axis_load_case is not None:
+            raise CaseError(f"got load_case {lc.axis_load_case!r}; case {case.name!r} has no [axis], so a duty load "
+                            "case gives its forces on the carriage (fy, fz, mx, my, mz)", f"load_cases[{i}].load_case")
     loads = [_ball_loads(case, lc.load) for lc in duty.load_cases]
     return carriage_life(ratings, case, duty, loads)

@@ -13,6 +13,9 @@ A duty file (TOML) is read with the case schema's one reader (:func:`lmguide.cas
     name = "loaded"
     fz = "-2 kN"                  # forces and moments on the carriage as in [load] of a case file
     share = 0.6                   # share of the travel
+
+For an axis case, each load case names one of the axis's load cases instead of giving forces
+(``load_case = "cutting"``); the axis solution gives every carriage its share.
 """
 
 from __future__ import annotations
@@ -37,6 +40,9 @@ _LOAD_CASE = Section("load_cases", "One load case of the duty cycle.", array=Tru
     Field("mz", "quantity", "moment", default=0.0, doc="yawing moment [N m]"),
     Field("share", "number", default=None, doc="share of the travel [-], the shares summing to 1",
           minimum=0.0, maximum=1.0),
+    Field("load_case", "text", default=None,
+          doc="axis case: the name of one of its [[axis.load_cases]]; the axis solution gives each carriage's "
+              "load (no fy..mz then)"),
 ))
 
 _MOTION = Section("motion", "How the carriage travels: stroke and cycles per minute, or speed.", fields=(
@@ -54,6 +60,10 @@ def _check(v) -> None:
     for c in cases:
         if "share" not in c:
             raise CaseError("missing; each load case needs its share of the travel", f"{c.path}.share")
+        forces = [k for k in ("fy", "fz", "mx", "my", "mz") if k in c]
+        if "load_case" in c and forces:
+            raise CaseError(f"got load_case {c['load_case']!r} and {', '.join(forces)}; an axis load case brings its "
+                            "own loads: give one or the other", f"{c.path}.load_case")
     total = sum(c["share"] for c in cases)
     if abs(total - 1.0) > 1e-6:
         shares = ", ".join(f"{c['share']:g}" for c in cases)
@@ -83,10 +93,12 @@ class LoadCase:
     name: str
     load: ExternalLoad
     share: float
+    #: the axis load case this case travels under (an axis duty), else None
+    axis_load_case: str | None = None
 
     def to_dict(self) -> dict:
         L = self.load
-        return {"name": self.name, "share": self.share,
+        return {"name": self.name, "share": self.share, "axis_load_case": self.axis_load_case,
                 "load": {"fy_n": L.fy, "fz_n": L.fz, "mx_nm": L.mx, "my_nm": L.my, "mz_nm": L.mz}}
 
 
@@ -124,8 +136,9 @@ class DutyCycle:
 def duty_from_dict(data: dict, source: str = "duty") -> DutyCycle:
     """A duty cycle from the parsed TOML ``data`` (see module docstring)."""
     v = read_section(data, DUTY, {}, path="")
-    cases = tuple(LoadCase(c["name"] or f"case {i + 1}",
-                           ExternalLoad(fy=c["fy"], fz=c["fz"], mx=c["mx"], my=c["my"], mz=c["mz"]), c["share"])
+    cases = tuple(LoadCase(c["name"] or c["load_case"] or f"case {i + 1}",
+                           ExternalLoad(fy=c["fy"], fz=c["fz"], mx=c["mx"], my=c["my"], mz=c["mz"]), c["share"],
+                           c["load_case"])
                   for i, c in enumerate(v["load_cases"]))
     m = v["motion"]
     motion = None

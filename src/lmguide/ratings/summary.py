@@ -39,15 +39,29 @@ class LifeSummary:
                 "preload": None if self.preload is None else self.preload.to_dict(),
                 "preload_classes": [p.to_dict() for p in self.preload_classes], "notes": list(self.notes)}
 
+    def plot(self, ax=None):
+        """L10 of every carriage by both methods (:mod:`lmguide.plotting.ratings`); returns the Axes."""
+        from ..plotting.ratings import plot_carriage_lives
+
+        return plot_carriage_lives(self.case_name, self.carriages, ax=ax)
+
     def __repr__(self) -> str:
         return f"LifeSummary({self.case_name!r}: " + "; ".join(repr(c) for c in self.carriages) + ")"
 
 
 def life_summary(case: Case, duty: DutyCycle | None = None) -> LifeSummary:
     """Ratings (with sources), life and static safety both ways, and preload classes of ``case``."""
-    ratings = ratings_from_case(case)
-    life: CarriageLife = single_carriage_life(case, duty, ratings)
     notes = []
+    if "axis" in case.sections:
+        from .axis import axis_life
+
+        al = axis_life(case, duty)
+        carriages = al.carriages
+        notes.extend(al.notes)
+        ratings = carriages[0].ratings if case.sections.get("ratings") is None else ratings_from_case(case)
+    else:
+        ratings = ratings_from_case(case)
+        carriages = (single_carriage_life(case, duty, ratings),)
     pre = None
     q0 = max(r.interference for r in case.rows)
     try:
@@ -56,7 +70,7 @@ def life_summary(case: Case, duty: DutyCycle | None = None) -> LifeSummary:
     except InputError as exc:
         notes.append(f"preload force: {exc}")
     classes: tuple[PreloadClass, ...] = ()
-    spec = case.sections["ratings"]["preload_classes"]
+    spec = case.sections["ratings"]["preload_classes"] if "ratings" in case.sections else None
     if spec:
         classes = preload_classes(case, ratings.dynamic_n, [(c["name"], c["fraction"]) for c in spec])
-    return LifeSummary(case.name, (life,), pre, classes, tuple(notes))
+    return LifeSummary(case.name, tuple(carriages), pre, classes, tuple(notes))

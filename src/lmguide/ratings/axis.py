@@ -1,0 +1,138 @@
+"""Rating life and static safety of every carriage of an axis, from the loads the table passes to each.
+
+The axis is solved under each load case of the duty (:func:`lmguide.assembly.solve_axis`, a statically
+indeterminate table on every ball of every carriage); each carriage then has its five load components
+(Fy, Fz, Mx, My, Mz in its frame, :class:`lmguide.assembly.CarriageLoad`) for the vendor method and its
+own balls' loads for the ball-load method, and is rated by :func:`lmguide.ratings.carriage.carriage_life`
+with its type's ratings, exactly as a single carriage is. A duty for an axis names the axis's load cases
+(``load_case = "gravity"`` in each ``[[load_cases]]``) with their shares of the travel.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ..assembly import Axis, axis_from_case, solve_axis
+from ..case import Case, ExternalLoad
+from ..errors import CaseError
+from .carriage import CarriageLife, LiftOff, carriage_life, reference_life
+from .duty import DutyCycle, LoadCase
+from .from_case import ratings_from_case
+
+__all__ = ["AxisLife", "axis_life", "axis_duty"]
+
+
+@dataclass(frozen=True)
+class AxisLife:
+    """Life and static safety of each carriage of an axis over one duty cycle.
+
+    Attributes
+    ----------
+    axis_name : the axis
+    duty : the axis's duty cycle (load cases named by the axis's load cases)
+    carriages : one :class:`~lmguide.ratings.carriage.CarriageLife` per carriage, in the axis's order
+    notes : how the carriage loads were found
+    """
+
+    axis_name: str
+    duty: DutyCycle
+    carriages: tuple
+    notes: tuple = ()
+
+    @property
+    def shortest(self) -> CarriageLife:
+        """The carriage with the shortest ball-load life (unlimited lives last)."""
+        return min(self.carriages, key=lambda c: np.inf if c.ball_life_m is None else c.ball_life_m)
+
+    def to_dict(self) -> dict:
+        return {"axis": self.axis_name, "duty": self.duty.to_dict(),
+                "carriages": [c.to_dict() for c in self.carriages], "notes": list(self.notes)}
+
+    def plot(self, ax=None):
+        """L10 of every carriage by both methods (:mod:`lmguide.plotting.ratings`); returns the Axes."""
+        from ..plotting.ratings import plot_carriage_lives
+
+        return plot_carriage_lives(self.axis_name, self.carriages, ax=ax)
+
+    def __repr__(self) -> str:
+        def km(m):
+            return "unlimited" if m is None else f"{m / 1e3:.4g} km"
+
+        body = "; ".join(f"{c.name}: {km(c.vendor_life_m)} vendor, {km(c.ball_life_m)} balls" for c in self.carriages)
+        return f"AxisLife({self.axis_name!r}: {body})"
+
+
+def axis_duty(axis: Axis, duty: DutyCycle | None) -> DutyCycle:
+    """The duty of an axis: ``duty`` checked against the axis's load cases, or its first load case travelled
+    all the way."""
+    names = [lc.name for lc in axis.load_cases]
+    if duty is None:
+        if not names:
+            raise CaseError("the axis has no [[axis.load_cases]] and no --duty was given; add a load case",
+                            "axis.load_cases")
+        return DutyCycle((LoadCase(names[0], ExternalLoad(), 1.0, axis_load_case=names[0]),),
+                         source=f"the axis's first load case {names[0]!r}, all the travel")
+    for i, lc in enumerate(duty.load_cases):
+        if lc.axis_load_case is None:
+            raise CaseError(f"got a load given as forces on one carriage ({lc.name!r}); on an axis each duty load "
+                            f"case names one of the axis's load cases ({', '.join(names)}) with load_case = "
+                            "\"NAME\", and the axis finds each carriage's share", f"load_cases[{i}].load_case")
+        if lc.axis_load_case not in names:
+            from ..errors import unknown_name
+
+            raise unknown_name("axis load case", lc.axis_load_case, names, f"load_cases[{i}].load_case")
+    return duty
+
+
+def axis_life(case: Case, duty: DutyCycle | None = None) -> AxisLife:
+    """Life and static safety of every carriage of the axis ``case`` describes (see the module docstring).
+
+    Raises
+    ------
+    CaseError
+        A carriage type without ``[ratings] dynamic_load_rating``, or a duty load case that names no load
+        case of the axis.
+    """
+    axis = axis_from_case(case)
+    duty = axis_duty(axis, duty)
+    ratings = {}
+    for c in axis.carriages:
+        if c.type_name not in ratings:
+            t = axis.carriage_types[c.type_name]
+            try:
+                r = ratings_from_case(t)
+            except CaseError as exc:
+                where = "" if c.type_name == "default" else f" (carriage type {c.type_name!r})"
+                raise CaseError(f"{exc.args[0]}{where}", exc.field) from None
+            ratings[c.type_name] = (r, reference_life(t, r))
+    statics = [solve_axis(axis, lc.axis_load_case) for lc in duty.load_cases]
+    lives = []
+    for k, c in enumerate(axis.carriages):
+        t = axis.carriage_types[c.type_name]
+        r, ref = ratings[c.type_name]
+        cases, balls = [], []
+        for lc, st in zip(duty.load_cases, statics):
+            cl = st.carriages[k]
+            cases.append(LoadCase(lc.name, ExternalLoad(fy=cl.fy_n, fz=cl.fz_n, mx=cl.mx_nm, my=cl.my_nm, mz=cl.mz_nm),
+                                  lc.share, axis_load_case=lc.axis_load_case))
+            mine = st.ball_carriage == k
+            b = st.balls
+            if cl.balls_in_contact == 0:
+                balls.append(LiftOff(f"load case {lc.axis_load_case!r} lifts carriage {c.name!r} off every ball"))
+                continue
+            pos = b.position_m[mine] - np.asarray(cl.origin_m)
+            balls.append(replace(b, position_m=pos, row=b.row[mine], normal=b.normal[mine],
+                                 contact_angle_rad=b.contact_angle_rad[mine],
+                                 contact_angle_change_rad=b.contact_angle_change_rad[mine],
+                                 deflection_m=b.deflection_m[mine], load_n=b.load_n[mine],
+                                 stiffness_n_per_m=b.stiffness_n_per_m[mine], tangent_n_per_m=b.tangent_n_per_m[mine],
+                                 in_contact=b.in_contact[mine]))
+        own = DutyCycle(tuple(cases), duty.motion, duty.fw, duty.reliability,
+                        f"{duty.source}; this carriage's share from the axis solution")
+        lives.append(carriage_life(r, t, own, balls, reference=ref, name=c.name))
+    notes = ("carriage loads from the rigid table on every ball of every carriage (statically indeterminate), "
+             "each load case solved on its own",
+             "ball x positions of each carriage measured from its reference point")
+    return AxisLife(axis.name, duty, tuple(lives), notes)
