@@ -69,7 +69,7 @@ def _carriage_table(st) -> Table:
 
 
 def axis_equilibrium_command(case, *, console, load_case: Optional[str], point: Optional[str], extra: dict,
-                             chart: Optional[str], chart_max: Optional[str], chart_points: int,
+                             chart: Optional[str], chart_max: Optional[str], chart_points: Optional[int],
                              chart_plot: Optional[Path], json_out: bool, plot: Optional[Path], force: bool) -> None:
     """Statics of an axis case: per-carriage table, the deflection and stiffness at ``point``."""
     from ..assembly import axis_from_case, solve_axis_load
@@ -92,6 +92,14 @@ def axis_equilibrium_command(case, *, console, load_case: Optional[str], point: 
         raise unknown_name("chart direction", chart, CHART_DIRECTIONS, "--chart")
     if chart is not None and chart_max is None:
         raise InputError("missing; give the chart's largest load, e.g. --chart-max '-5000 N'", "--chart-max")
+    for name, v in (("--chart-max", chart_max), ("--chart-points", chart_points), ("--chart-plot", chart_plot)):
+        if chart is None and v is not None:
+            raise InputError(f"got {v!r} without --chart; give the chart's direction with --chart (y, z, rx, ry, rz)",
+                             name)
+    if chart_points is None:
+        chart_points = 100
+    elif chart_points < 2:
+        raise InputError(f"got {chart_points}; a chart needs at least 2 loads", "--chart-points")
     ab = prepare(axis)
     f = axis.generalized_load(lc) + _extra_load(axis, point, extra)
     st = solve_axis_load(axis, f, balls=ab, name=lc.name + (" + options" if any(v is not None for v in extra.values())

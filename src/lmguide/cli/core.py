@@ -229,7 +229,7 @@ def _axis_equilibrium(c, load_case, point, extra, chart, chart_max, chart_points
 
     if not is_axis_case(c):
         for name, v in (("--fx", extra["fx"]), ("--load-case", load_case), ("--point", point), ("--chart", chart),
-                        ("--chart-max", chart_max), ("--chart-plot", chart_plot)):
+                        ("--chart-max", chart_max), ("--chart-points", chart_points), ("--chart-plot", chart_plot)):
             if v is not None:
                 raise InputError(f"{name} applies to an axis case (a case file with [axis]) only", name)
         return False
@@ -287,7 +287,8 @@ def equilibrium(
                                         "in this direction: y, z, rx, ry, rz (x with a drive)."),
     chart_max: Optional[str] = typer.Option(None, "--chart-max", help="Largest load of the chart, e.g. '-5000 N' "
                                             "or '200 N*m'."),
-    chart_points: int = typer.Option(100, "--chart-points", help="Number of loads of the chart."),
+    chart_points: Optional[int] = typer.Option(None, "--chart-points", help="Number of loads of the chart "
+                                               "(default 100)."),
     chart_plot: Optional[Path] = typer.Option(None, "--chart-plot", help="Save the chart (PNG)."),
 ):
     """Block equilibrium under preload and load: displacement, every ball's load (lift-off marked),

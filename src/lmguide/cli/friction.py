@@ -388,6 +388,11 @@ def fit(
             out.print(f"figure: {plot}")
         return
     if model.value == "maxwell-slip":
+        for option, given in (("--fit", names), ("--param", param)):
+            if given:
+                raise InputError(f"got {given!r}; maxwell-slip is fitted by NNLS on a grid of --elements break "
+                                 "points, with no parameters to name or fix (use --elements, or another --model)",
+                                 option)
         fr = fit_maxwell_slip(recs, elements, history=history)
     else:
         start = build_model(model.value, param)

@@ -43,6 +43,9 @@ def report(
         raise InputError(f"got {str(out)!r}; expected an .html file", "--out")
     safe_output_path(out, force, "--out")
     c = resolve_case(case)
+    if solid and "solid" not in c.sections:
+        raise InputError(f"case {c.name!r} has no [solid] section, so there is no solid model to run; add one "
+                         "(lmguide schema solid) or leave out --solid", "--solid")
     with err_console.status("report", spinner="dots") as status:
         rep = build_report(c, frfs=frfs, shaker=None if shaker is None else shaker.value, solid=solid,
                            progress=lambda title: status.update(f"report: {title}"))

@@ -247,17 +247,17 @@ def virtual_test(
             force_levels = [float(v) for v in levels.split(",")]
         except ValueError:
             raise InputError(f"got {levels!r}; expected comma-separated forces in N such as 0.1,1,5", "--force-levels") from None
+    for value, option, what in ((rate, "--rate", "sweep rate in Hz/s"), (f_max, "--fmax", "sweep stop frequency in Hz"),
+                                (sample_rate, "--sample-rate", "sampling rate in Hz")):
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise InputError(f"got {value!r}; expected a positive {what}", option)
     c = resolve_case(case)
-    setup = setup_from_case(c, force_n=force_n, sample_rate_hz=sample_rate)
-    sw = setup.sweep
-    if rate is not None or f_max is not None:
-        from ..experiments.modal_testing.setup import SweptSine
-
-        sw = SweptSine(sw.force_n, sw.f_start_hz, f_max if f_max is not None else sw.f_stop_hz,
-                       rate if rate is not None else sw.rate_hz_per_s)
-        setup = replace(setup, sweep=sw)
-        setup.__post_init__()
+    setup = setup_from_case(c, force_n=force_n, sample_rate_hz=sample_rate, f_stop_hz=f_max, rate_hz_per_s=rate)
     check_virtual_test(setup, len(dirs))  # before the modal model is solved
+    if force_levels:
+        from ..experiments.modal_testing.virtual import check_force_level_sweep
+
+        check_force_level_sweep(setup)
     if model == "rigid":
         from ..modal.rigid import rigid_modes as solve
     elif model == "closed-form":
@@ -365,6 +365,9 @@ def calibrate(
             bnd[n.strip()] = (float(lo), float(hi))
         except ValueError:
             raise InputError(f"got {b!r}; expected NAME=LO:HI such as preload=2e-6:20e-6", "--bounds") from None
+        lo, hi = bnd[n.strip()]
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise InputError(f"got {b!r}; expected finite bounds with LO < HI", "--bounds")
     m = {"rigid": "rigid", "closed-form": "closed_form"}.get(model)
     if m is None:
         raise unknown_name("modal model", model, ("rigid", "closed-form"), "--model")

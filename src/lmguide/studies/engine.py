@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+import shutil
 import time
 from dataclasses import dataclass
 from typing import Callable
@@ -178,6 +179,7 @@ def run_study(study: Study, *, resume: bool = False, scheduler: str | None = Non
                          f"{left / 1e9:.3g} GB, and {free / 1e9:.3g} GB are free where the store goes "
                          f"({str(store.root)!r}); reduce the designs or outputs, or name another store",
                          "study.designs")
+    existed = store.root.exists()
     store.create(manifest, resume)
     done = store.done()
     pending = [k for k in range(study.n_chunks) if k not in done]
@@ -190,7 +192,12 @@ def run_study(study: Study, *, resume: bool = False, scheduler: str | None = Non
     if pending:
         from distributed import as_completed
 
-        client, cluster = _client(study, scheduler)
+        try:
+            client, cluster = _client(study, scheduler)
+        except InputError:
+            if not existed:  # nothing computed: leave no empty store behind
+                shutil.rmtree(store.root, ignore_errors=True)
+            raise
         light = dataclasses.replace(study, sample_matrix=None)
         try:
             futures = [client.submit(run_chunk, light, k, _rows_of(study, k),

@@ -152,9 +152,12 @@ def equivalent_box(mass: float, inertia) -> np.ndarray:
 
 
 def setup_from_case(case, *, force_n: float | None = None, sweep: SweptSine | None = None,
-                    sample_rate_hz: float | None = None) -> TestSetup:
+                    sample_rate_hz: float | None = None, f_stop_hz: float | None = None,
+                    rate_hz_per_s: float | None = None) -> TestSetup:
     """The test set-up from the case's ``[test]`` section (read and checked with the case by
-    :data:`lmguide.case.sections.test.TEST`) and its defaults; arguments not ``None`` win."""
+    :data:`lmguide.case.sections.test.TEST`) and its defaults; arguments not ``None`` win (``f_stop_hz``
+    and ``rate_hz_per_s`` replace the section's sweep stop and rate, so the set-up is checked once, with
+    the sweep that will run)."""
     t = case.sections.get("test") or read_section({}, TEST, {})
     notes = []
     if t["box_size"] is not None:
@@ -178,6 +181,9 @@ def setup_from_case(case, *, force_n: float | None = None, sweep: SweptSine | No
                           f_start_hz=t["sweep_start"], f_stop_hz=t["sweep_stop"], rate_hz_per_s=float(rate))
     elif force_n is not None:
         sweep = replace(sweep, force_n=float(force_n))
+    if f_stop_hz is not None or rate_hz_per_s is not None:
+        sweep = SweptSine(sweep.force_n, sweep.f_start_hz, sweep.f_stop_hz if f_stop_hz is None else float(f_stop_hz),
+                          sweep.rate_hz_per_s if rate_hz_per_s is None else float(rate_hz_per_s))
     fs = sample_rate_hz if sample_rate_hz is not None else t["sample_rate"]
     if "damping_ratio" not in t:
         notes.append(f"elastic-mode damping ratio {t['damping_ratio']:g} assumed (the paper gives none)")

@@ -300,6 +300,19 @@ def run_virtual_test(modal, mass_matrix, setup: TestSetup, directions=DIRECTIONS
     return VirtualTestResult(tuple(out), model_f, setup, fr, notes)
 
 
+def check_force_level_sweep(setup: TestSetup, f_max_hz: float = 200.0, resolution_hz: float = 0.5) -> None:
+    """Refuse a set-up whose x sweep (start to ``f_max_hz`` at its rate) is too short for the first-mode
+    search of :func:`first_mode_vs_force` at ``resolution_hz`` (one FRF segment is ``1 / resolution`` long)."""
+    duration = (f_max_hz - setup.sweep.f_start_hz) / setup.sweep.rate_hz_per_s
+    if duration < 1.0 / resolution_hz:
+        raise InputError(
+            f"the x sweep for the force levels ({setup.sweep.f_start_hz:g} to {f_max_hz:g} Hz at "
+            f"{setup.sweep.rate_hz_per_s:g} Hz/s) lasts {duration:.3g} s, shorter than the {1.0 / resolution_hz:g} s "
+            f"its {resolution_hz:g} Hz resolution needs; use a sweep rate of at most "
+            f"{(f_max_hz - setup.sweep.f_start_hz) * resolution_hz:.3g} Hz/s (--rate, [test] sweep_rate)",
+            "--force-levels")
+
+
 def first_mode_vs_force(mass: float, setup: TestSetup, forces_n, *, friction=None, f_max_hz: float = 200.0,
                         resolution_hz: float = 0.5) -> list[tuple[float, float]]:
     """Frequency of the first (x translation) mode at each force level [(force N, freq Hz)].
@@ -321,6 +334,7 @@ def first_mode_vs_force(mass: float, setup: TestSetup, forces_n, *, friction=Non
 
     forces_n = list(forces_n)
     if forces_n:
+        check_force_level_sweep(setup, f_max_hz, resolution_hz)
         check_virtual_test(level_setup(forces_n[0])[2], len(forces_n))
     out = []
     for F in forces_n:
