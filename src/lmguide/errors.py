@@ -21,6 +21,7 @@ __all__ = [
     "UnknownFieldError",
     "ConvergenceError",
     "SolverError",
+    "WriteError",
     "close_matches",
     "unknown_name",
 ]
@@ -75,6 +76,11 @@ class ConvergenceError(LmguideError, RuntimeError):
 
 class SolverError(LmguideError, RuntimeError):
     """An external or optional solver is unavailable or failed."""
+
+
+class WriteError(InputError):
+    """An output could not be written (a full disk, a folder that turned read-only, a quota); nothing of it
+    was left behind. ``field`` names the output option."""
 
 
 def close_matches(name: str, choices: Iterable[str], n: int = 3) -> list[str]:

@@ -24,7 +24,7 @@ import time
 from pathlib import Path
 
 from . import interruption
-from .errors import InputError
+from .errors import InputError, WriteError
 
 __all__ = ["check_writable", "check_folder", "atomic_output", "atomic_write_bytes", "remove_stale_temporaries",
            "output_set", "check_output_set", "OutputSet", "INCOMPLETE_MARKER", "TEMPORARY_TAG", "STALE_AFTER_S"]
@@ -140,16 +140,37 @@ def atomic_output(path, force: bool = False, field: str = "output", *, when_inte
     try:
         os.close(fd)
         os.remove(tmp)
-        yield Path(tmp)
-        if not when_interrupted:
-            interruption.check()  # a run told to stop puts no new file in place
-        os.replace(tmp, path)
+        try:
+            yield Path(tmp)
+            if not when_interrupted:
+                interruption.check()  # a run told to stop puts no new file in place
+            os.replace(tmp, path)
+        except Exception as exc:
+            cause = _os_error_in(exc)
+            if cause is None:
+                raise
+            exc = cause
+            raise WriteError(f"could not write {str(path)!r}: {exc.strerror or exc} (errno {exc.errno}); nothing "
+                             "was written and no file of yours was replaced; free space or choose another folder",
+                             field) from None
     finally:
         try:
             if os.path.exists(tmp):
                 os.remove(tmp)
         finally:
             _ACTIVE.discard(tmp)
+
+
+def _os_error_in(exc: BaseException) -> OSError | None:
+    """The OSError behind ``exc``: itself, or one a library wrapped in its own exception (pyuff's
+    writers turn a full disk into ``Exception('Error writing data-set #58')``)."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, OSError):
+            return exc
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return None
 
 
 def atomic_write_bytes(path, data: bytes, force: bool = False, field: str = "output") -> None:
@@ -215,15 +236,24 @@ def output_set(folder, names, force: bool = False, field: str = "--out"):
     interruption included) it stays, listing what was written and what is missing.
     """
     folder = check_output_set(folder, names, force, field)
+    created = not folder.exists()
     folder.mkdir(parents=True, exist_ok=True)
     remove_stale_temporaries(folder)
     out = OutputSet(folder, list(names), force, field)
-    out._write_marker("writing")
     try:
+        out._write_marker("writing")
         yield out
-    except BaseException:
-        with contextlib.suppress(Exception):
-            out._write_marker("interrupted or failed")
+    except BaseException as exc:
+        if created and not out.written:  # nothing of the set came to be: leave no folder behind
+            with contextlib.suppress(OSError):
+                if out.marker.exists():
+                    os.remove(out.marker)
+                folder.rmdir()
+        else:
+            with contextlib.suppress(Exception):
+                out._write_marker("interrupted or failed")
+        if isinstance(exc, WriteError) and exc.field != field:  # name the option the user gave
+            raise WriteError(str(exc).removeprefix(f"{exc.field}: "), field) from None
         raise
     if set(out.written) != set(out.names):
         out._write_marker("not every file was written")

@@ -291,7 +291,7 @@ def sweep(
         from ..plotting.friction import save_figure
 
         out_dir.mkdir(parents=True, exist_ok=True)
-        save_figure(sw.plot(), out_dir / f"sweep_{kind}.png")
+        save_figure(sw.plot(), out_dir / f"sweep_{kind}.png", "--out")
     if json_out:
         _print_json({"model_parameters": fm.to_dict(), "contact_note": _contact_note(model.value),
                      "mass_kg": car.mass_kg, **sw.to_dict()})

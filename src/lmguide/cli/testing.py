@@ -52,9 +52,9 @@ def _write_frfs(frf, path: Path, force: bool, estimator: str = "h1"):
 
     suffix = path.suffix.lower()
     if suffix == ".csv":
-        return write_frf_csv(frf, path, force=force, estimator=estimator)
+        return write_frf_csv(frf, path, force=force, estimator=estimator, field="--out")
     if suffix in (".uff", ".unv"):
-        return write_frf_uff(frf, path, force=force, estimator=estimator)
+        return write_frf_uff(frf, path, force=force, estimator=estimator, field="--out")
     raise InputError(f"got {str(path)!r}; expected an output file ending in .uff or .csv", "--out")
 
 
@@ -169,7 +169,7 @@ def ema(
     if out is not None:
         from ..experiments.modal_testing.modes_uff import write_modes_uff
 
-        write_modes_uff(modes, out, force=force)
+        write_modes_uff(modes, out, force=force, field="--out")
     if json_out:
         d = modes.to_dict()
         if names:

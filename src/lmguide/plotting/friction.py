@@ -19,13 +19,13 @@ __all__ = ["plot_simulation", "plot_loops", "plot_sweep", "plot_first_mode", "pl
 UM = 1e6
 
 
-def save_figure(fig, path) -> None:
+def save_figure(fig, path, field: str = "--plot") -> None:
     """Save ``fig`` as PNG atomically (temporary file in the same folder, then rename); the caller has
-    already checked that ``path`` may be written."""
+    already checked that ``path`` may be written. ``field`` names the option in a failure's message."""
     from ..files import atomic_output
 
     try:
-        with atomic_output(path, force=True, field="--out") as tmp:
+        with atomic_output(path, force=True, field=field) as tmp:
             fig.savefig(tmp, dpi=120, format="png")
     finally:
         plt.close(fig)

@@ -20,7 +20,7 @@ from .frf import FRF, make_frf
 __all__ = ["write_frf_csv", "read_frf_csv"]
 
 
-def write_frf_csv(frf: FRF, path, *, force: bool = False, estimator: str = "h1") -> Path:
+def write_frf_csv(frf: FRF, path, *, force: bool = False, estimator: str = "h1", field: str = "output") -> Path:
     """Write FRFs (chosen estimator) and coherence to CSV, atomically."""
     H = frf.estimator(estimator)
     header = ["freq [Hz]"]
@@ -32,7 +32,7 @@ def write_frf_csv(frf: FRF, path, *, force: bool = False, estimator: str = "h1")
             header.append(f"{ch} coherence [-]")
             cols.append(frf.coherence[i])
     data = np.column_stack(cols)
-    with atomic_output(path, force, "output") as tmp:
+    with atomic_output(path, force, field) as tmp:
         with open(tmp, "w", newline="", encoding="utf-8") as fh:
             fh.write(f"# lmguide FRF form={frf.form} reference={frf.reference} estimator={estimator} "
                      f"n_averages={frf.n_averages}\n")

@@ -22,7 +22,7 @@ from .uff import channel_nodes, dataset_count_id, read_uff_sets
 __all__ = ["write_modes_uff", "read_modes_uff"]
 
 
-def write_modes_uff(modes, path, *, force: bool = False) -> Path:
+def write_modes_uff(modes, path, *, force: bool = False, field: str = "output") -> Path:
     """Write the real mode shapes of :class:`~.ema.ModalParameters` as UFF 55 datasets."""
     import pyuff
 
@@ -47,7 +47,7 @@ def write_modes_uff(modes, path, *, force: bool = False) -> Path:
                              id4=f"freq_hz={float(modes.freq_hz[k])!r} zeta={float(modes.damping_ratio[k])!r}",
                              return_full_dict=True)
         sets.append({key: v for key, v in d.items() if v is not None})
-    with atomic_output(path, force, "output") as tmp:
+    with atomic_output(path, force, field) as tmp:
         pyuff.UFF(str(tmp)).write_sets(sets, "add")
     return Path(path)
 

@@ -244,7 +244,7 @@ def read_frf_uff(path) -> FRF:
                     reference=ref if ref and ref != "NONE" else "force", source=str(path))
 
 
-def write_frf_uff(frf: FRF, path, *, force: bool = False, estimator: str = "h1") -> Path:
+def write_frf_uff(frf: FRF, path, *, force: bool = False, estimator: str = "h1", field: str = "output") -> Path:
     """Write FRFs (and coherence, function type 6, when known) as binary UFF 58 datasets."""
     import pyuff
 
@@ -270,6 +270,6 @@ def write_frf_uff(frf: FRF, path, *, force: bool = False, estimator: str = "h1")
     for k, s in enumerate(sets, 1):
         d = pyuff.prepare_58(**s, id4=dataset_count_id(k, len(sets)), return_full_dict=True)
         dicts.append({k: v for k, v in d.items() if v is not None})
-    with atomic_output(path, force, "output") as tmp:
+    with atomic_output(path, force, field) as tmp:
         pyuff.UFF(str(tmp)).write_sets(dicts, "add")
     return Path(path)
