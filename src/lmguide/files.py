@@ -66,6 +66,36 @@ def _can_create_in(folder: Path) -> bool:
     return True
 
 
+#: Files the running command has read (absolute paths), or None where no command tracks them.
+_INPUTS: list[str] | None = None
+
+
+@contextlib.contextmanager
+def tracking_inputs():
+    """Within the block, record every input file read (:func:`note_input`) so that no output replaces one:
+    ``--out`` onto the command's own records with ``--force`` is refused, not done."""
+    global _INPUTS
+    previous, _INPUTS = _INPUTS, []
+    try:
+        yield
+    finally:
+        _INPUTS = previous
+
+
+def note_input(path) -> None:
+    """Record that ``path`` was read as an input of the running command (see :func:`tracking_inputs`)."""
+    if _INPUTS is not None:
+        _INPUTS.append(os.path.abspath(path))
+
+
+def _input_at(path: Path) -> str | None:
+    for p in _INPUTS or ():
+        with contextlib.suppress(OSError):
+            if os.path.samefile(p, path):
+                return p
+    return None
+
+
 def check_writable(path, force: bool = False, field: str = "output", suffixes: tuple[str, ...] | None = None) -> Path:
     """``path`` as a Path, or an :class:`InputError` if it exists (without ``force``), its folder does not
     exist or is not writable, or (given ``suffixes``, lower case with the dot) its suffix is not one of them."""
@@ -74,6 +104,9 @@ def check_writable(path, force: bool = False, field: str = "output", suffixes: t
         raise InputError(f"{str(path)!r} is a folder; expected a file name", field)
     if suffixes is not None and path.suffix.lower() not in suffixes:
         raise InputError(f"got {str(path)!r}; expected a file name ending in {', '.join(suffixes)}", field)
+    if path.exists() and _input_at(path) is not None:
+        raise InputError(f"{str(path)!r} is an input of this command; writing it would replace the data it was "
+                         "read from (--force does not allow that); choose another output name", field)
     if path.exists() and not force:
         raise InputError(f"{str(path)!r} exists; pass --force (force=True) to overwrite it", field)
     check_folder(path.parent, field)

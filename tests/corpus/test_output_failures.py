@@ -102,3 +102,16 @@ def test_a_read_only_folder_is_refused_before_the_work(argv, named, read_only, t
     monkeypatch.chdir(tmp_path)
     argv = [a.format(d=read_only, rec=_records(tmp_path)) for a in argv]
     _check(argv, named, read_only, capsys)
+
+
+def test_the_input_given_as_the_output_is_refused_even_with_force(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    rec = _records(tmp_path)
+    before = Path(rec).read_bytes()
+    rc = run(["frf", rec, "--fmax", "200", "--out", rec, "--force"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "--out" in err and "input of this command" in err, err
+    assert Path(rec).read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["rec.csv"]
+    # the same command to another name writes it
+    assert run(["frf", rec, "--fmax", "200", "--out", str(tmp_path / "h.csv")]) == 0

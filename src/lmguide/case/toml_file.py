@@ -6,6 +6,7 @@ import tomllib
 from pathlib import Path
 
 from ..errors import CaseError, InputError
+from ..files import note_input
 
 __all__ = ["read_toml_file"]
 
@@ -13,6 +14,7 @@ __all__ = ["read_toml_file"]
 def read_toml_file(path, what: str, field: str, error: type[InputError] = CaseError) -> dict:
     """The parsed TOML of ``path``; a folder, a missing file, bad TOML or non-UTF-8 bytes raise ``error``
     naming ``field`` and saying that ``what`` (``"a TOML case file"``) was expected."""
+    note_input(path)
     path = Path(path)
     if path.is_dir():
         raise error(f"{str(path)!r} is a folder; expected {what}", field)

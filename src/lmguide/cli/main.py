@@ -125,9 +125,12 @@ def _run(argv: list[str] | None) -> int:
     from rich.console import Console
     from rich.markup import escape
 
+    from ..files import tracking_inputs
+
     err = Console(stderr=True, highlight=False)
     try:
-        rv = app(args=argv, prog_name="lmguide", standalone_mode=False)
+        with tracking_inputs():
+            rv = app(args=argv, prog_name="lmguide", standalone_mode=False)
     except LmguideError as exc:
         if pending() is not None:  # an error that an interruption caused
             raise Interrupted(pending()) from None

@@ -16,6 +16,7 @@ import re
 from pathlib import Path
 
 from ..errors import DataError
+from ..files import note_input
 
 __all__ = ["SUFFIX_UNITS", "column_name_unit", "read_text_lines"]
 
@@ -63,6 +64,7 @@ def read_text_lines(path, what: str = "records") -> tuple[list[str], list[str]]:
     DataError
         A missing file, a folder, or bytes that are neither UTF-8 nor text.
     """
+    note_input(path)
     path = Path(path)
     if path.is_dir():
         raise DataError(f"{str(path)!r} is a folder; expected a CSV file", what)

@@ -16,6 +16,7 @@ import numpy as np
 from ...errors import DataError
 from ...files import atomic_output
 from .frf import FRF, make_frf
+from ...files import note_input
 
 __all__ = ["write_frf_csv", "read_frf_csv"]
 
@@ -45,6 +46,7 @@ def write_frf_csv(frf: FRF, path, *, force: bool = False, estimator: str = "h1",
 
 def read_frf_csv(path) -> FRF:
     """Read FRFs written by :func:`write_frf_csv` (or any CSV with the same header)."""
+    note_input(path)
     path = Path(path)
     if not path.is_file():
         raise DataError(f"no such file {str(path)!r}; expected a CSV file of FRFs", "frfs")

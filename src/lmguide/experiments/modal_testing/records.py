@@ -24,6 +24,7 @@ import numpy as np
 from ...errors import DataError, InputError
 from ..columns import column_name_unit
 from .quantities import response_kind, scale_to_si
+from ...files import note_input
 
 __all__ = ["Records", "make_records", "read_csv_records", "split_channel", "sample_rate_from_times"]
 
@@ -184,6 +185,7 @@ def read_csv_records(path, force: str | None = None) -> Records:
     DataError
         Missing file, no time or force column, unequal lengths, non-numeric values, uneven time.
     """
+    note_input(path)
     path = Path(path)
     if not path.is_file():
         raise DataError(f"no such file {str(path)!r}; expected a CSV file of records", "records")

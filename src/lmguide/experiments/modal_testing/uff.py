@@ -30,6 +30,7 @@ from ...errors import DataError
 from ...files import atomic_output
 from .frf import FRF, make_frf
 from .records import Records, make_records, split_channel
+from ...files import note_input
 
 __all__ = ["read_uff_records", "read_frf_uff", "write_frf_uff", "read_uff_sets", "channel_nodes",
            "dataset_count_id", "ORDINATE_CODES"]
@@ -45,6 +46,7 @@ _DIRS = {1: "x", 2: "y", 3: "z"}
 
 def read_uff_sets(path) -> list[dict]:
     """All datasets of a UFF file, each a pyuff dict; clear errors for missing, empty, corrupt files."""
+    note_input(path)
     import pyuff
 
     path = Path(path)

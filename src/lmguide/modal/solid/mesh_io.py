@@ -19,6 +19,7 @@ import numpy as np
 
 from ...errors import DataError
 from .mesh import SolidMesh, check_mesh
+from ...files import note_input
 
 __all__ = ["read_mesh"]
 
@@ -65,6 +66,7 @@ def read_mesh(path, block_material, steel_material, *, length_unit: float = 1.0)
     DataError
         If the file cannot be read, has no hexahedra, has no raceway region, or has inverted bricks.
     """
+    note_input(path)
     import meshio
 
     path = pathlib.Path(path)
