@@ -92,3 +92,32 @@ def test_row_sets_that_cannot_hold_the_block_are_refused(label, rows, capsys, tm
     assert rc == 2, (label, cap.out, cap.err)
     assert "Traceback" not in cap.err and "cannot hold the block" in cap.err, cap.err
     assert not cap.out.strip()
+
+
+def _opposed_on_one_line(rows):
+    """Two rows at one height squeezing the block sideways (contact angle 0), nothing else."""
+    out = []
+    for r, (y, d) in zip(rows[:2], (("10 mm", "+y"), ("-10 mm", "-y"))):
+        r.update(y=y, z="-45 mm", contact_angle="0 deg", direction=d)
+        out.append(r)
+    return out
+
+
+def test_two_opposed_rows_on_one_line_are_flagged_naming_the_directions(capsys, tmp_path):
+    """Held only through the turning of the contact angles: a result, flagged on stderr and in --json,
+    naming the directions no ball's normal resists and the modes resting on that term."""
+    import json
+
+    from corpus.test_case_files import _dump
+
+    path = tmp_path / "case.toml"
+    path.write_text(_dump(_guide(_opposed_on_one_line)), encoding="utf-8")
+    assert run(["equilibrium", str(path), "--json"]) == 0
+    cap = capsys.readouterr()
+    (w,) = json.loads(cap.out)["warnings"]
+    assert "no ball's contact normal resists +z" in w and "ry" in w and "rx" in w
+    assert "no ball's contact normal resists" in cap.err
+    assert run(["modal", str(path), "--model", "rigid", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert any("no ball's contact normal resists" in x for x in d["warnings"])
+    assert any("turning of the contact angles" in n for n in d["models"][0]["notes"])
