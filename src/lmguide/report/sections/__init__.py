@@ -7,8 +7,8 @@ Every module of this package that defines ``SECTION``, a :class:`lmguide.report.
 reads results from the :class:`~lmguide.report.context.ReportContext` (or calls the library's
 functions) and draws them.
 
-Orders in use: 10 case, 20 statics, 30 modal, 40 Table 2, 50 test data, 60 friction. Free places
-for sections being built elsewhere: 70 ratings and life, 80 axes (a multi-axis stage).
+Orders in use: 10 case, 20 statics, 30 modal, 40 Table 2, 50 test data, 60 friction, 70 ratings and life,
+80 axis.
 """
 
 from __future__ import annotations

@@ -1,0 +1,68 @@
+"""Ratings and life (when the case's carriage type has [ratings]): every carriage's L10 and static safety
+both ways, the vendor's and from the ball loads (:mod:`lmguide.ratings`)."""
+
+from __future__ import annotations
+
+from ..page import Absent, Figure, ReportSection, SectionContent, Table, Text
+
+
+def _km(m):
+    return "unlimited" if m is None else f"{m / 1e3:.4g}"
+
+
+def _num(v):
+    return "-" if v is None else f"{v:.3g}"
+
+
+def render(ctx) -> SectionContent:
+    from ...errors import LmguideError
+    from ...ratings import life_summary
+
+    has = "ratings" in ctx.case.sections or any(
+        "ratings" in t.sections for t in _types(ctx.case))
+    if not has:
+        return SectionContent((Absent("No load ratings: the case gives no [ratings] dynamic_load_rating (C) from a "
+                                      "catalogue, so no rating life or static safety is computed."),))
+    try:
+        s = life_summary(ctx.case)
+    except LmguideError as exc:
+        return SectionContent((Absent(f"No rating life: {exc}"),))
+    import plotly.graph_objects as go
+
+    first = s.carriages[0]
+    r = first.ratings
+    items = [Text(f"C = {r.dynamic_n / 1e3:.4g} kN for {r.basis_m / 1e3:g} km ({r.source('dynamic_load_rating')}); "
+                  f"C0 = {r.static_n / 1e3:.4g} kN ({r.source('static_load_rating')}). Load cases: "
+                  f"{first.duty.source.split(';')[0]}; fw {first.duty.fw:g}, reliability "
+                  f"{100 * first.duty.reliability:g} %. Vendor: P = |Fy| + |Fz| + C |M|/M_rating, fs = C0/P0; "
+                  "ball loads: Lundberg-Palmgren per row (the preload included), fs = (4200 MPa / p_max)^3.")]
+    items.append(Table(("carriage", "P vendor [N]", "L10 vendor [km]", "fs vendor", "P balls [N]",
+                        "L10 balls [km]", "fs balls"),
+                       tuple((c.name, f"{c.vendor_equivalent_n:.4g}", _km(c.vendor_life_m), _num(c.vendor_static_safety),
+                              f"{c.ball_equivalent_n:.4g}", _km(c.ball_life_m), _num(c.ball_static_safety))
+                             for c in s.carriages), caption="Rating life and static safety"))
+    fig = go.Figure()
+    names = [c.name for c in s.carriages]
+    for attr, label in (("vendor_life_m", "vendor (C, moment ratings)"), ("ball_life_m", "ball loads")):
+        fig.add_trace(go.Bar(x=names, y=[None if getattr(c, attr) is None else getattr(c, attr) / 1e3
+                                         for c in s.carriages], name=label))
+    fig.update_layout(barmode="group", height=380, yaxis_type="log", yaxis_title="L10 [km]",
+                      title="Rating life per carriage", margin=dict(t=40))
+    items.append(Figure(fig, "A missing bar is an unlimited life (no load); its reason is listed below."))
+    for c in s.carriages:
+        for why in c.reasons:
+            items.append(Text(f"{c.name}: {why}", note=True))
+    for n in s.notes:
+        items.append(Text(n, note=True))
+    return SectionContent(tuple(items))
+
+
+def _types(case):
+    if "axis" not in case.sections:
+        return ()
+    from ...assembly import axis_from_case
+
+    return tuple(axis_from_case(case).carriage_types.values())
+
+
+SECTION = ReportSection("ratings", "Ratings and life", 70, render)

@@ -1,0 +1,54 @@
+"""The axis and the ratings sections: shown where the case has an [axis] / [ratings], one sentence otherwise."""
+
+import re
+
+import pytest
+
+from lmguide.parameters import get_case
+from lmguide.report import build_report
+
+
+@pytest.fixture(scope="module")
+def axis_report():
+    return build_report(get_case("axis_machine_table"))
+
+
+def _section(html, key):
+    return re.search(rf'<section id="{key}".*?</section>', html, re.S).group(0)
+
+
+def _rows(section_html, caption):
+    table = re.search(rf"{re.escape(caption)}.*?</table>", section_html, re.S).group(0)
+    return [re.findall(r"<td[^>]*>(.*?)</td>", r) for r in re.findall(r"<tr>(.*?)</tr>", table, re.S)[1:]]
+
+
+def test_axis_section_shares_the_weight_out_to_the_carriages(axis_report):
+    by_key = {k: (p, n) for k, _, p, n, _ in axis_report.sections}
+    assert by_key["axis"][0] and by_key["axis"][1] == 1
+    rows = _rows(_section(axis_report.html, "axis"), "Carriage loads")
+    gravity = [r for r in rows if r[0] == "gravity"]
+    assert [r[1] for r in gravity] == ["left-front", "left-rear", "right-front", "right-rear"]
+    # the table plate of the case file and the four carriages, by hand: m g shared out, no moment
+    w = (0.6 * 0.4 * 0.06 * 7200.0 + 4 * 0.61) * 9.81
+    assert sum(-float(r[3]) for r in gravity) == pytest.approx(w, rel=1e-3)
+    assert all(r[4] == r[5] == r[6] == "0" for r in gravity)
+
+
+def test_ratings_section_lists_every_carriage_with_its_sources(axis_report):
+    by_key = {k: (p, n) for k, _, p, n, _ in axis_report.sections}
+    assert by_key["ratings"][0] and by_key["ratings"][1] == 1
+    html = _section(axis_report.html, "ratings")
+    assert "no catalogue page matched" in html
+    rows = _rows(html, "Rating life and static safety")
+    assert len(rows) == 4
+    # vendor life of a quarter of the weight on C = 31 kN for 50 km, by hand
+    w = (0.6 * 0.4 * 0.06 * 7200.0 + 4 * 0.61) * 9.81
+    assert float(rows[0][2]) == pytest.approx((31e3 / (w / 4)) ** 3 * 50, rel=1e-3)
+
+
+def test_a_single_carriage_without_ratings_says_why_in_one_sentence(own_case):
+    _, _, rep = own_case
+    by_key = {k: (p, n, s) for k, _, p, n, s in rep.sections}
+    for key, words in (("axis", "[axis]"), ("ratings", "[ratings]")):
+        present, n_fig, sentences = by_key[key]
+        assert not present and n_fig == 0 and len(sentences) == 1 and words in sentences[0], key
