@@ -10,6 +10,7 @@ from typing import Optional
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from ..errors import InputError, unknown_name
@@ -207,11 +208,15 @@ def _friction(name: Optional[str], case=None):
 
 def virtual_test(
     case: str = typer.Argument(..., help="Case: a TOML case file (optional [test] table) or a shipped set (yi2007)."),
-    directions: str = typer.Option("x,y,z", "--directions", help="Shaker directions, comma separated (x, y, z)."),
+    directions: Optional[str] = typer.Option(None, "--directions", help="Shaker directions, comma separated (x, y, "
+                                             "z). Default x,y,z, or y,z where the case models nothing in x (no [test] "
+                                             "x_mode_freq, no friction)."),
     force_n: Optional[float] = typer.Option(None, "--force-n", help="Sweep amplitude [N] (paper: 0.1 to 5 N; default [test] force or 1 N)."),
-    rate: Optional[float] = typer.Option(None, "--rate", help="Sweep rate [Hz/s] (paper: 5)."),
-    f_max: Optional[float] = typer.Option(None, "--fmax", help="Sweep stop frequency [Hz] (paper: 3200)."),
-    sample_rate: Optional[float] = typer.Option(None, "--sample-rate", help="Sampling rate [Hz] (default 8192)."),
+    rate: Optional[float] = typer.Option(None, "--rate", help="Sweep rate [Hz/s] (default [test] sweep_rate)."),
+    f_max: Optional[float] = typer.Option(None, "--fmax", help="Sweep stop frequency [Hz] (default [test] sweep_stop, "
+                                          "or 1.5 x the highest rigid mode)."),
+    sample_rate: Optional[float] = typer.Option(None, "--sample-rate", help="Sampling rate [Hz] (default [test] "
+                                                "sample_rate, or 2.56 x the sweep stop rounded up to a power of 2)."),
     friction: Optional[str] = typer.Option(None, "--friction", help="Friction model in x: static, dahl, lugre, elastoplastic, maxwell-slip or gms with that model's default parameters, or 'case' for the case's [friction] table; default: a linear stand-in."),
     levels: Optional[str] = typer.Option(None, "--force-levels", help="Also find the first (x) mode at these force levels [N], e.g. 0.1,1,5."),
     model: str = typer.Option("rigid", "--model", help="Modal model: rigid (FEM I), closed-form (Eqs 13-18) or solid (FEM II, needs the case's [solid] table; modes through their rigid-body projections)."),
@@ -230,7 +235,7 @@ def virtual_test(
     from ..experiments.modal_testing.setup import setup_from_case
     from ..experiments.modal_testing.virtual import check_virtual_test, first_mode_vs_force, run_virtual_test
 
-    dirs = tuple(d.strip() for d in directions.split(",") if d.strip())
+    dirs = tuple(d.strip() for d in (directions or "x,y,z").split(",") if d.strip())
     for d in dirs:
         if d not in ("x", "y", "z"):
             raise InputError(f"got {d!r}; allowed: x, y, z", "--directions")
@@ -253,6 +258,18 @@ def virtual_test(
             raise InputError(f"got {value!r}; expected a positive {what}", option)
     c = resolve_case(case)
     setup = setup_from_case(c, force_n=force_n, sample_rate_hz=sample_rate, f_stop_hz=f_max, rate_hz_per_s=rate)
+    fr = _friction(friction, c)
+    if fr is None and setup.x_mode_freq_hz is None:
+        from ..experiments.modal_testing.virtual import NO_X_MODEL
+
+        if force_levels:
+            raise InputError(NO_X_MODEL, "--force-levels")
+        if directions is None:
+            dirs = tuple(d for d in dirs if d != "x")
+            err_console.print(escape("x not tested: the case models nothing in x (no [test] x_mode_freq, no "
+                                     "friction); shaking y and z"))
+        elif "x" in dirs:
+            raise InputError(NO_X_MODEL, "--directions")
     check_virtual_test(setup, len(dirs))  # before the modal model is solved
     if force_levels:
         from ..experiments.modal_testing.virtual import check_force_level_sweep
@@ -266,7 +283,6 @@ def virtual_test(
         from ..modal.solid.model import solid_modes as solve
     else:
         raise unknown_name("modal model", model, ("rigid", "closed-form", "solid"), "--model")
-    fr = _friction(friction, c)
     out_names = [f"frf_{d}.uff" for d in dirs] + [f"modes_{d}.uff" for d in dirs] + \
                 [f"stabilization_{d}.png" for d in dirs] + ["virtual_test.png"]
     if out is not None:
@@ -331,7 +347,7 @@ def virtual_test(
         console.print(s)
     console.print(_SYNTH)
     for n in res.notes:
-        console.print(f"  - {n}")
+        console.print(f"  - {escape(n)}")
     for d in res.directions:
         for p in d.modes.unmatched:
             console.print(f"[yellow]shaker {d.direction}: peak without a mode[/] at {p.freq_hz:.4g} Hz: {p.reason}")

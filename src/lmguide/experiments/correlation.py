@@ -134,11 +134,12 @@ def model_frf(modal, mass_kg: float, setup, direction: str, freq_hz, channels, f
     zeta = np.full(wn.size, float(setup.damping_ratio))
     keep = wn > 0
     shapes, wn, zeta = shapes[:, keep], wn[keep], zeta[keep]
-    ex = np.zeros((6, 1))
-    ex[0, 0] = 1.0 / np.sqrt(mass_kg)
-    shapes = np.hstack([ex, shapes])
-    wn = np.concatenate([[2 * np.pi * setup.x_mode_freq_hz], wn])
-    zeta = np.concatenate([[setup.x_mode_damping], zeta])
+    if setup.x_mode_freq_hz is not None:  # the linear stand-in for friction in x, where the case gives one
+        ex = np.zeros((6, 1))
+        ex[0, 0] = 1.0 / np.sqrt(mass_kg)
+        shapes = np.hstack([ex, shapes])
+        wn = np.concatenate([[2 * np.pi * setup.x_mode_freq_hz], wn])
+        zeta = np.concatenate([[setup.x_mode_damping], zeta])
     G = channel_matrix(channels, setup.sensors)
     w = 2 * np.pi * np.asarray(freq_hz, dtype=float)
     den = wn[None, :] ** 2 - w[:, None] ** 2 + 2j * zeta[None, :] * wn[None, :] * w[:, None]  # (nf, m)

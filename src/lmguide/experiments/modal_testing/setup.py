@@ -11,9 +11,13 @@ the case's ``[test]`` table where given, otherwise:
   from the centre lines (so that every mode of that direction is excited):
   x at ``(-l_x/2, l_y/4, l_z/4)``, y at ``(l_x/4, -l_y/2, l_z/4)``, z at ``(l_x/4, l_y/4, l_z/2)``.
 - **damping** of the elastic modes: ``zeta = 0.02`` (assumed; the paper reports no damping).
-- **x without friction**: a light linear spring and damper standing in for friction, tuned to
-  38 Hz (the paper's measured first mode, Sec. 4.1) with ``zeta = 0.05`` (assumed).
-- **sampling**: 8192 Hz (2.56 times the 3.2 kHz top frequency, the usual analyser ratio).
+- **sweep stop**: 1.5 times the highest mode of the case's rigid model, rounded up to 100 Hz (the
+  paper's case gives its own 3.2 kHz in its ``[test]`` table).
+- **x without friction**: a light linear spring and damper standing in for friction at the case's
+  ``x_mode_freq`` (the yi2007 case: the paper's measured 38 Hz, Sec. 4.1) with ``zeta = 0.05``
+  (assumed); a case with neither ``x_mode_freq`` nor a friction model has no model of x, and x is
+  not tested.
+- **sampling**: 2.56 times the sweep stop (the usual analyser ratio), rounded up to a power of two.
 
 The ``[test]`` section's fields, units and defaults are declared in :mod:`lmguide.case.sections.test`
 (``lmguide cases check FILE`` lists them).
@@ -103,7 +107,7 @@ class TestSetup:
     sensors: dict = field(default_factory=dict)
     excitation: dict = field(default_factory=dict)
     damping_ratio: float = 0.02
-    x_mode_freq_hz: float = 38.0
+    x_mode_freq_hz: float | None = 38.0
     x_mode_damping: float = 0.05
     notes: tuple[str, ...] = ()
 
@@ -114,7 +118,7 @@ class TestSetup:
                              "test.sample_rate")
         if not 0 <= self.damping_ratio < 1:
             raise InputError(f"got {self.damping_ratio!r}; expected 0 <= damping ratio < 1", "test.damping_ratio")
-        if not 0 < self.x_mode_damping < 1 or not self.x_mode_freq_hz > 0:
+        if not 0 < self.x_mode_damping < 1 or (self.x_mode_freq_hz is not None and not self.x_mode_freq_hz > 0):
             raise InputError(f"got {self.x_mode_freq_hz!r} Hz, zeta {self.x_mode_damping!r}; expected a positive "
                              "frequency and 0 < zeta < 1", "test.x_mode_freq")
 
@@ -125,8 +129,9 @@ class TestSetup:
         sw = self.sweep
         return (f"TestSetup(sweep {sw.f_start_hz:g}..{sw.f_stop_hz:g} Hz at {sw.rate_hz_per_s:g} Hz/s, "
                 f"{sw.force_n:g} N; {self.sample_rate_hz:g} Hz sampling; sensors {sensors}; shaker {shaker}; "
-                f"damping ratio {self.damping_ratio:g}; x stand-in {self.x_mode_freq_hz:g} Hz, "
-                f"zeta {self.x_mode_damping:g})")
+                f"damping ratio {self.damping_ratio:g}; "
+                + ("no x stand-in" if self.x_mode_freq_hz is None else
+                   f"x stand-in {self.x_mode_freq_hz:g} Hz, zeta {self.x_mode_damping:g}") + ")")
 
     def with_force(self, force_n: float) -> TestSetup:
         return replace(self, sweep=replace(self.sweep, force_n=float(force_n)))
@@ -177,21 +182,41 @@ def setup_from_case(case, *, force_n: float | None = None, sweep: SweptSine | No
     exc.update(t["excitation"] or {})
     if sweep is None:
         rate = t["sweep_rate_hz_per_s"] if "sweep_rate_hz_per_s" in t else t["sweep_rate"]
+        stop = t["sweep_stop"]
+        if stop is None and f_stop_hz is None:
+            stop, highest = default_sweep_stop(case)
+            notes.append(f"sweep stop {stop:g} Hz: 1.5 x the highest rigid-model mode ({highest:.4g} Hz), rounded up "
+                         "to 100 Hz (give [test] sweep_stop or --fmax)")
         sweep = SweptSine(force_n=float(force_n if force_n is not None else t["force"]),
-                          f_start_hz=t["sweep_start"], f_stop_hz=t["sweep_stop"], rate_hz_per_s=float(rate))
+                          f_start_hz=t["sweep_start"], f_stop_hz=float(stop if stop is not None else f_stop_hz),
+                          rate_hz_per_s=float(rate))
     elif force_n is not None:
         sweep = replace(sweep, force_n=float(force_n))
     if f_stop_hz is not None or rate_hz_per_s is not None:
         sweep = SweptSine(sweep.force_n, sweep.f_start_hz, sweep.f_stop_hz if f_stop_hz is None else float(f_stop_hz),
                           sweep.rate_hz_per_s if rate_hz_per_s is None else float(rate_hz_per_s))
     fs = sample_rate_hz if sample_rate_hz is not None else t["sample_rate"]
+    if fs is None:
+        fs = 2.0 ** math.ceil(math.log2(2.56 * sweep.f_stop_hz))
+        notes.append(f"sampling rate {fs:g} Hz: 2.56 x the sweep stop rounded up to a power of two")
     if "damping_ratio" not in t:
         notes.append(f"elastic-mode damping ratio {t['damping_ratio']:g} assumed (the paper gives none)")
-    if "x_mode_freq" not in t:
-        notes.append(f"x without friction: linear stand-in at {t['x_mode_freq']:g} Hz (paper Sec. 4.1, measured "
-                     f"first mode), damping ratio {t['x_mode_damping']:g} assumed")
-    return TestSetup(sweep, float(fs), sensors, exc, float(t["damping_ratio"]), float(t["x_mode_freq"]),
-                     float(t["x_mode_damping"]), tuple(notes))
+    x_freq = t["x_mode_freq"]
+    if x_freq is not None:
+        notes.append(f"x without friction: linear stand-in at {x_freq:g} Hz ({case.sources.get('test.x_mode_freq', 'the case')}), "
+                     f"damping ratio {t['x_mode_damping']:g}"
+                     + (" assumed" if "x_mode_damping" not in t else ""))
+    return TestSetup(sweep, float(fs), sensors, exc, float(t["damping_ratio"]),
+                     None if x_freq is None else float(x_freq), float(t["x_mode_damping"]), tuple(notes))
+
+
+def default_sweep_stop(case) -> tuple[float, float]:
+    """``(stop, highest)``: 1.5 x the highest mode of the case's rigid model rounded up to 100 Hz, and that
+    mode [Hz]."""
+    from ...modal.rigid import rigid_modes
+
+    highest = float(np.max(rigid_modes(case).freq_hz))
+    return 100.0 * math.ceil(1.5 * highest / 100.0), highest
 
 
 def estimate_virtual_test(setup: TestSetup, n_directions: int = 3):

@@ -39,6 +39,12 @@ def _channels(sensors) -> list[str]:
     return [f"{s}_{a}" for s in sensors for a in "xyz"]
 
 
+#: Why x cannot be tested on a case that models nothing in x.
+NO_X_MODEL = ("x has no model in this case: the balls do not resist it, and the case gives neither [test] x_mode_freq "
+              "(a linear stand-in at the first x mode you measured) nor a friction model ([friction] table, "
+              "--friction); give one, or leave x out (--directions y,z)")
+
+
 def _linear_modes(modal, setup: TestSetup, mass: float, with_x: bool):
     # modes above the Nyquist frequency are left out: in the band they respond quasi-statically,
     # with accelerations of order (f / f_n)^2 of their static share, and a sample would span more
@@ -93,7 +99,9 @@ def simulate_test(modal, mass: float, setup: TestSetup, direction: str, *, frict
     d = _AXIS[direction]
     p = np.asarray(setup.excitation[direction], dtype=float)
     Q = np.concatenate([d, np.cross(p, d)])
-    shapes, omega, zeta = _linear_modes(modal, setup, mass, friction is None)
+    if direction == "x" and friction is None and setup.x_mode_freq_hz is None:
+        raise InputError(NO_X_MODEL, "--directions")
+    shapes, omega, zeta = _linear_modes(modal, setup, mass, friction is None and setup.x_mode_freq_hz is not None)
     gain = shapes.T @ Q
     t = np.arange(n) * dt
     force = force_at(t)
@@ -260,6 +268,8 @@ def run_virtual_test(modal, mass_matrix, setup: TestSetup, directions=DIRECTIONS
         Optional callable ``progress(message, fraction)``.
     """
     check_virtual_test(setup, len(directions))
+    if "x" in directions and friction is None and setup.x_mode_freq_hz is None:
+        raise InputError(NO_X_MODEL, "--directions")
     M = np.asarray(mass_matrix, dtype=float)
     out = []
     for i, d in enumerate(directions):
@@ -281,7 +291,8 @@ def run_virtual_test(modal, mass_matrix, setup: TestSetup, directions=DIRECTIONS
     model_f = {}
     for n, f in sorted(zip(names, modal.freq_hz), key=lambda p: p[1]):
         model_f.setdefault(n, float(f))  # the lowest mode of each name (a solid model repeats names)
-    fr = getattr(friction, "name", None) or ("linear stand-in" if friction is None else type(friction).__name__)
+    fr = getattr(friction, "name", None) or (type(friction).__name__ if friction is not None else
+                                             "not tested" if setup.x_mode_freq_hz is None else "linear stand-in")
     notes = tuple(n for n in setup.notes if friction is None or not n.startswith("x without friction"))
     notes += ("records are simulated (synthetic), not measured",)
     above = [f"{n} {f:.0f} Hz" for n, f in zip(names, modal.freq_hz) if f >= 0.5 * setup.sample_rate_hz]
@@ -290,7 +301,9 @@ def run_virtual_test(modal, mass_matrix, setup: TestSetup, directions=DIRECTIONS
                   + ", ".join(above),)
     if getattr(modal, "source", ""):
         notes += (modal.source,)
-    if friction is None:
+    if friction is None and setup.x_mode_freq_hz is None:
+        notes += ("x not tested: the case models nothing in x (no [test] x_mode_freq, no friction model)",)
+    elif friction is None:
         model_f = {"translation": setup.x_mode_freq_hz} | model_f
         notes += ("x is a linear stand-in: the first mode cannot shift with force level",)
     else:
