@@ -316,6 +316,14 @@ def sweep(
         out.print(f"figure: {out_dir / f'sweep_{kind}.png'}")
 
 
+def _num_or_text(v: str):
+    """A bare number stays a number (SI), anything else is a quantity with its unit."""
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
 @app.command()
 def fit(
     data: Optional[List[Path]] = typer.Argument(None, help="Record CSV files (columns time, force, displacement "
@@ -330,8 +338,14 @@ def fit(
                                                             "unloaded) or 'repeat' (one stretch of a periodic test: "
                                                             "its path is run once before)."),
     synthetic: bool = typer.Option(False, "--synthetic", help="Use the shipped SYNTHETIC records (no DATA)."),
-    compare: bool = typer.Option(False, "--compare", help="The paper's carry-over test: LuGre at 0.5 N against "
-                                                          "Maxwell-slip, predicting every quasi-static record."),
+    compare: bool = typer.Option(False, "--compare", help="The paper's carry-over test: LuGre fitted at one force "
+                                                          "level against Maxwell-slip, predicting every quasi-static "
+                                                          "record (records told apart by their measured force "
+                                                          "amplitude and frequency)."),
+    fit_level: Optional[str] = typer.Option(None, "--fit-level", help="--compare: force amplitude of the record to fit, "
+                                            "e.g. '0.5 N' (default: the smallest; with --synthetic the paper's 0.5 N)."),
+    breakaway: Optional[str] = typer.Option(None, "--breakaway", help="--compare: break-away force, e.g. '4.2 N' "
+                                            "(default: measured from the records, where one slid)."),
     json_out: bool = typer.Option(False, "--json", help="Print the fit as JSON on stdout."),
     plot: Optional[Path] = typer.Option(None, "--plot", help="Save measured vs fitted loops as PNG (Fig. 11 style)."),
     force: bool = typer.Option(False, "--force", help="Overwrite an existing --plot file."),
@@ -353,11 +367,19 @@ def fit(
         recs = [read_record(p) for p in data]
     else:
         raise InputError("got no records; expected DATA.csv files or --synthetic", "DATA")
+    for option, given in (("--fit-level", fit_level), ("--breakaway", breakaway)):
+        if given is not None and not compare:
+            raise InputError(f"got {given!r} without --compare; it sets the carry-over test", option)
     plot = _out_path(plot, force, "--plot")
     if compare:
         from ..experiments.friction.carry_over import carry_over
+        from ..units import to_si
 
-        co = carry_over(recs)
+        level = to_si(_num_or_text(fit_level), "force", "--fit-level") if fit_level is not None else None
+        if level is None and synthetic:
+            level = 0.5  # the paper's protocol (Sec. 4.2), on the records built to resemble its tests
+        f_ba = to_si(_num_or_text(breakaway), "force", "--breakaway") if breakaway is not None else None
+        co = carry_over(recs, level, breakaway_force_n=f_ba)
         if plot:
             from ..plotting.friction import save_figure
 
@@ -380,7 +402,8 @@ def fit(
                 row += [fmt.format(src[n][i] * scale) for n in co.fits]
                 tab.add_row(*row)
             out.print(tab)
-        out.print("carry-over test" + tag)
+        out.print(f"carry-over test{tag}: fitted at {co.fit_level_n:.3g} N; break-away {co.breakaway_force_n:.3g} N "
+                  f"({co.breakaway_source})")
         for n, f in co.fits.items():
             for note in f.notes:
                 out.print(f"  {n}: {note}")

@@ -86,7 +86,7 @@ def test_maxwell_slip_identified_on_another_hysteresis_law_carries_over_where_lu
     # piecewise-linear backbone, fitted on the 4 N virgin curve must predict the other levels; LuGre fitted
     # at 0.5 N (the paper's protocol) must not (Fig. 11)
     recs = masing_tanh_records((0.2, 0.5, 1.0, 2.0, 3.0, 4.0))
-    co = carry_over(recs, breakaway_force_n=4.6)
+    co = carry_over(recs, 0.5, breakaway_force_n=4.6)
     lug, ms = np.array(co.rel_residual["lugre@0.5N"]), np.array(co.rel_residual["maxwell-slip@virgin"])
     assert np.all(ms < 0.03)                    # within 3 % of the force range at every level
     assert np.all(ms[2:] < 0.25 * lug[2:])      # and far closer than LuGre away from 0.5 N
