@@ -277,7 +277,7 @@ def output_set(folder, names, force: bool = False, field: str = "--out"):
         out._write_marker("writing")
         yield out
     except BaseException as exc:
-        if created and not out.written:  # nothing of the set came to be: leave no folder behind
+        if created and not out.written and isinstance(exc, WriteError):  # no room: leave no folder behind
             with contextlib.suppress(OSError):
                 if out.marker.exists():
                     os.remove(out.marker)
