@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 
 import lmguide.friction as F
-from lmguide.friction.kernels import friction_step
 
 EXACT = [
     (F.LuGre(), np.array([3e-6])),
@@ -20,12 +19,12 @@ EXACT = [
 def test_step_derivatives_match_finite_differences(model, state, dx, h, v_end):
     p = model.params()
     out = np.empty_like(state)
-    _, dfdx, dfdv = friction_step(model.code, p, state, dx, h, v_end, out)
+    _, dfdx, dfdv = model.step_function(p, state, dx, h, v_end, out)
     e, ev = 1e-6 * abs(dx), 1e-6 * abs(v_end)
-    fd_x = (friction_step(model.code, p, state, dx + e, h, v_end, out)[0]
-            - friction_step(model.code, p, state, dx - e, h, v_end, out)[0]) / (2 * e)
-    fd_v = (friction_step(model.code, p, state, dx, h, v_end + ev, out)[0]
-            - friction_step(model.code, p, state, dx, h, v_end - ev, out)[0]) / (2 * ev)
+    fd_x = (model.step_function(p, state, dx + e, h, v_end, out)[0]
+            - model.step_function(p, state, dx - e, h, v_end, out)[0]) / (2 * e)
+    fd_v = (model.step_function(p, state, dx, h, v_end + ev, out)[0]
+            - model.step_function(p, state, dx, h, v_end - ev, out)[0]) / (2 * ev)
     assert dfdx == pytest.approx(fd_x, rel=1e-5, abs=1e-3)
     assert dfdv == pytest.approx(fd_v, rel=1e-5, abs=1e-6)
 
@@ -35,10 +34,10 @@ def test_exact_updates_do_not_depend_on_how_a_step_is_split():
     for model, state in EXACT[1:]:
         p = model.params()
         one = np.empty_like(state)
-        friction_step(model.code, p, state, 3e-5, 1e-3, 0.0, one)
+        model.step_function(p, state, 3e-5, 1e-3, 0.0, one)
         s = state.copy()
         out = np.empty_like(s)
         for _ in range(1000):
-            friction_step(model.code, p, s, 3e-8, 1e-6, 0.0, out)
+            model.step_function(p, s, 3e-8, 1e-6, 0.0, out)
             s[:] = out
         assert np.allclose(one, s, rtol=1e-12, atol=1e-15)

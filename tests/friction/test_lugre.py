@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import lmguide.friction as F
-from lmguide.friction.kernels import friction_step
+from lmguide.friction.lugre import lugre_step
 from lmguide.friction.ode import reference_solution
 
 TABLE_I = F.LuGre()  # defaults are Table I
@@ -34,7 +34,7 @@ def test_presliding_bristle_bounded_by_fs_over_sigma0():
     out = np.zeros(1)
     zmax = 0.0
     for dx in rng.normal(0, 5e-6, 20000):
-        friction_step(2, p, s, dx, 1e-3 * rng.uniform(0.01, 10), dx / 1e-3, out)
+        lugre_step(p, s, dx, 1e-3 * rng.uniform(0.01, 10), dx / 1e-3, out)
         s[:] = out
         zmax = max(zmax, abs(s[0]))
     assert zmax <= 1.5 / 1e5 * (1 + 1e-12)

@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import lmguide.friction as F
-from lmguide.friction.kernels import run_kinematic
+from lmguide.friction.kernels import kernels_for
 from lmguide.friction.ode import reference_solution
 
 MS = F.MaxwellSlip((3e5, 1.5e5, 5e4, 2e4), (0.3, 0.7, 1.2, 2.0))
@@ -15,7 +15,7 @@ MS = F.MaxwellSlip((3e5, 1.5e5, 5e4, 2e4), (0.3, 0.7, 1.2, 2.0))
 def path_force(model, x, h=1e-3):
     f = np.empty_like(x)
     v = np.gradient(x) / h
-    run_kinematic(model.code, model.params(), model.initial_state(), h, x, v, f)
+    kernels_for(model).run_kinematic(model.params(), model.initial_state(), h, x, v, f)
     return f
 
 
@@ -56,7 +56,7 @@ def test_dissipated_energy_never_negative(points):
     work = np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(x))
     # element forces at the end, recomputed, give the stored energy sum F_i^2 / (2 k_i)
     state = MS.initial_state()
-    run_kinematic(MS.code, MS.params(), state, 1.0, x, np.zeros_like(x), np.empty_like(x))
+    kernels_for(MS).run_kinematic(MS.params(), state, 1.0, x, np.zeros_like(x), np.empty_like(x))
     stored = np.sum(state ** 2 / (2 * np.asarray(MS.stiffnesses_n_per_m)))
     assert work - stored >= -1e-12
 

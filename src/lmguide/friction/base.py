@@ -2,7 +2,10 @@
 
 A model is a frozen dataclass of its parameters (SI units in the field names) that can give
 
-- ``code`` : the integer the compiled kernels dispatch on (:mod:`lmguide.friction.kernels`),
+- ``step_function`` : its compiled per-step update (below), around which
+  :func:`lmguide.friction.kernels.kernels_for` compiles the model's own integrator,
+- ``set_valued`` and ``dynamic_step`` : set-valued friction (static) instead brings its own step of
+  the carriage equation (:func:`lmguide.friction.static.static_carriage_step`),
 - ``params()`` : its parameters packed in a float64 vector for the kernels,
 - ``initial_state()`` : the internal state (bristle deflection, element forces) at rest, unloaded,
 - ``breakaway_force_n`` : the largest friction force it can hold in pre-sliding (static friction),
@@ -14,7 +17,10 @@ The per-step update of each model is a compiled function ``step(p, s, dx, h, v_e
 advances the state over a time step ``h`` [s] in which the contact moves by ``dx`` [m] at constant
 velocity ``dx / h`` and ends with velocity ``v_end`` [m/s]; it returns the friction force at the
 end of the step [N] and its derivatives with respect to ``dx`` and ``v_end`` (for the implicit
-solve of the carriage equation in :mod:`lmguide.friction.simulate`).
+solve of the carriage equation in :mod:`lmguide.friction.simulate`). It is a ``numba.njit``
+function; one decorated ``inline="always"`` is inlined into the model's kernel. A model registered
+by a plugin (``FRICTION_MODELS.register``) is simulated, fitted and swept like the shipped ones by
+giving these attributes: nothing in the integrator lists the models.
 """
 
 from __future__ import annotations
@@ -48,8 +54,12 @@ def check_nonnegative(value, field: str) -> float:
 class FrictionModel:
     """Mixin for the friction-model dataclasses (see the module docstring for the interface)."""
 
-    code: int = -1
     name: str = "model"
+    #: the compiled per-step update ``step(p, s, dx, h, v_end, out) -> (F, dF/d(dx), dF/dv_end)``
+    step_function = None
+    #: set-valued friction: ``dynamic_step`` advances the carriage itself (see static.py)
+    set_valued: bool = False
+    dynamic_step = None
     rate_independent: bool = False
     #: names of the fields an identification adjusts by default
     fit_names: tuple[str, ...] = ()

@@ -43,7 +43,6 @@ class Dahl(FrictionModel):
     coulomb_force_n: float = 1.0
     exponent: float = 1.0
 
-    code = 1
     name = "dahl"
     rate_independent = True
     fit_names = ("stiffness_n_per_m", "coulomb_force_n")
@@ -66,7 +65,7 @@ class Dahl(FrictionModel):
 
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def dahl_step(p, s, dx, h, v_end, out):
     sigma0, fc, alpha = p[0], p[1], p[2]
     f0 = s[0]
@@ -88,3 +87,6 @@ def dahl_step(p, s, dx, h, v_end, out):
     f1 = sg * fc * (1.0 - w1)
     out[0] = f1
     return f1, sigma0 * (w1 if alpha == 1.0 else w1 ** alpha), 0.0
+
+
+Dahl.step_function = staticmethod(dahl_step)

@@ -51,7 +51,6 @@ class Elastoplastic(FrictionModel):
     stribeck_exponent: float = 2.0
     breakaway_displacement_m: float = 5.0e-6
 
-    code = 3
     name = "elastoplastic"
     fit_names = ("bristle_stiffness_n_per_m", "bristle_damping_n_s_per_m", "viscous_n_s_per_m",
                  "breakaway_displacement_m")
@@ -84,7 +83,7 @@ class Elastoplastic(FrictionModel):
 
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _alpha(u, zba, zmax):
     """alpha as a function of u = sgn(v) z (Dupont et al. 2002, Eq. (7))."""
     if u <= zba:
@@ -94,12 +93,12 @@ def _alpha(u, zba, zmax):
     return 0.5 * (1.0 + math.sin(math.pi * (u - 0.5 * (zmax + zba)) / (zmax - zba)))
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _dudxi(u, zba, zmax):
     return 1.0 - _alpha(u, zba, zmax) * u / zmax
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def elastoplastic_step(p, s, dx, h, v_end, out):
     sigma0, sigma1, sigma2, fc, fs, vs, delta, zba = p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]
     z0 = s[0]
@@ -143,3 +142,6 @@ def elastoplastic_step(p, s, dx, h, v_end, out):
         dzdot_dv = 1.0
     f = sigma0 * z1 + sigma1 * zdot + sigma2 * v_end
     return f, sigma0 * dz1, sigma1 * dzdot_dv + sigma2
+
+
+Elastoplastic.step_function = staticmethod(elastoplastic_step)

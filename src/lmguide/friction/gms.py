@@ -60,7 +60,6 @@ class GeneralizedMaxwellSlip(FrictionModel):
     attraction_n_per_s: float = 1.0e3
     viscous_n_s_per_m: float = 0.0
 
-    code = 5
     name = "gms"
     fit_names = ("attraction_n_per_s", "viscous_n_s_per_m", "coulomb_force_n", "static_force_n")
 
@@ -103,7 +102,7 @@ class GeneralizedMaxwellSlip(FrictionModel):
         return np.zeros(2 * self.n_elements)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def gms_step(p, s, dx, h, v_end, out):
     sigma2 = p[0]
     n = int(p[1])
@@ -185,3 +184,6 @@ def gms_step(p, s, dx, h, v_end, out):
         out[n + i] = flag
         f += fi
     return f + sigma2 * v_end, kstick, sigma2
+
+
+GeneralizedMaxwellSlip.step_function = staticmethod(gms_step)

@@ -1,5 +1,5 @@
-"""Compiled inner loops: the per-step friction update dispatched on the model code, the implicit
-carriage step, and the loops over a whole record.
+"""Compiled inner loops, one set per friction model: the implicit carriage step and the loops over a
+whole record, compiled around the model's own per-step update.
 
 The carriage equation ``m a = F_ext(t) - F_f - k_d (x - u(t)) - c_d (v - du/dt)`` is advanced by the
 trapezoidal rule (Newmark's average acceleration: second order, A-stable, no numerical damping):
@@ -12,8 +12,7 @@ velocity, so the only unknown is the scalar ``v1``: it is found by Newton's meth
 bisection in a bracket (the residual is increasing for any step ``h`` with ``2 m / h`` above the
 model's negative velocity slope). A velocity reversal inside a step is located exactly on the
 trapezoidal (linear) velocity and the friction update is split there (:func:`_path_step`).
-Static (Coulomb/Stribeck) friction is set-valued at rest; its stick test is exact at each step and
-its break-away from rest is located inside the step (:func:`_static_step`).
+Set-valued (static) friction brings its own step of the carriage (:mod:`lmguide.friction.static`).
 
 Measured accuracy (tests/friction): second-order convergence against ``solve_ivp`` for every
 model in pre-sliding (GMS since its stick-to-slip limit is taken at the velocity of the switch)
@@ -21,57 +20,46 @@ and for the static model's break-away; in gross sliding with Stribeck friction G
 irregularly, about first order (measured before that change, not re-measured since).
 Richardson extrapolation of these runs is in :mod:`lmguide.friction.simulate`.
 
-The step functions, the dispatch and the residual of the Newton loop are inlined (numba
-``inline="always"``): a call with array arguments costs reference counting, a large part of a
+One kernel per model. The functions below are templates written against the global name
+``friction_step`` (and, for set-valued friction, ``dynamic_step``); :func:`kernels_for` compiles a
+copy of them whose globals bind those names to the model's ``step_function`` (and
+``dynamic_step``), so a call compiles (or loads from numba's on-disk cache) only what its model
+uses, and a model registered by a plugin runs with the integrator unchanged by bringing its own
+compiled step function (:mod:`lmguide.friction.base`). Each copy is cached by numba under a name
+that carries the model's name and a hash of the source of its step function and of every compiled
+function that one calls, so that editing a model recompiles its kernel. The model's step is
+inlined into the kernel (its functions are ``inline="always"``) and so are the Newton residual
+and the reversal split: a call with array arguments costs reference counting, a large part of a
 step's time.
 """
 
 from __future__ import annotations
 
+import hashlib
+import inspect
+import sys
+import threading
+import types
+from dataclasses import dataclass
+
 import numba
 import numpy as np
 
-from .dahl import dahl_step
-from .elastoplastic import elastoplastic_step
-from .gms import gms_step
-from .lugre import lugre_step
-from .maxwell_slip import maxwell_slip_step
-from .static import static_step
-from .stribeck import stribeck_force, stribeck_slope
-
-__all__ = ["friction_step", "run_dynamic", "run_kinematic", "RESIDUAL_TOL"]
+__all__ = ["Kernels", "kernels_for", "RESIDUAL_TOL"]
 
 #: The implicit step is converged when the force residual is below this fraction of the force scale
 #: (applied force + break-away force + inertia force): far below the discretisation error.
 RESIDUAL_TOL = 1e-11
 
 
-@numba.njit(cache=True, inline="always")
-def friction_step(code, p, s, dx, h, v_end, out):
-    """Dispatch to the model's step: returns (force [N], dF/d(dx) [N/m], dF/dv_end [N s/m])."""
-    if code == 4:
-        return maxwell_slip_step(p, s, dx, h, v_end, out)
-    elif code == 2:
-        return lugre_step(p, s, dx, h, v_end, out)
-    elif code == 5:
-        return gms_step(p, s, dx, h, v_end, out)
-    elif code == 1:
-        return dahl_step(p, s, dx, h, v_end, out)
-    elif code == 3:
-        return elastoplastic_step(p, s, dx, h, v_end, out)
-    else:
-        return static_step(p, s, dx, h, v_end, out)
-
-
-@numba.njit(cache=True, inline="always")
-def _path_step(code, p, s, mid, out, h, v0, v1, dx):
+def _path_step(p, s, mid, out, h, v0, v1, dx):
     """Friction update over a step whose velocity goes linearly from v0 to v1 (trapezoidal rule).
 
     If the velocity reverses inside the step, the update is split at the reversal time
     ``tau = h v0 / (v0 - v1)``: forward by ``v0 tau / 2`` ending at rest, then the rest of ``dx``.
     The reversal (where elements re-stick and the slope at reversal starts) is so located exactly.
     """
-    # one call site of friction_step (it is inlined): the split runs it twice in a loop
+    # one call site of friction_step: the split runs it twice in a loop
     nseg = 1
     d1, h1, ve1 = dx, h, v1
     if v0 * v1 < 0.0:
@@ -88,32 +76,19 @@ def _path_step(code, p, s, mid, out, h, v0, v1, dx):
             src = mid
             dst = out
             d1, h1, ve1 = dx - d1, h - h1, v1
-        f, dfdx, dfdv = friction_step(code, p, src, d1, h1, ve1, dst)
+        f, dfdx, dfdv = friction_step(p, src, d1, h1, ve1, dst)
     return f, dfdx, dfdv
 
 
-@numba.njit(cache=True)
-def _residual(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v1):
+def _residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v1):
     dx = 0.5 * h * (v0 + v1)
-    f, dfdx, dfdv = _path_step(code, p, s, mid, scratch, h, v0, v1, dx)
+    f, dfdx, dfdv = _path_step(p, s, mid, scratch, h, v0, v1, dx)
     r = m * (2.0 * (v1 - v0) / h - a0) + f + kd * (x0 + dx - u1) + cd * (v1 - du1) - fext1
     dr = 2.0 * m / h + dfdx * 0.5 * h + dfdv + kd * 0.5 * h + cd
     return r, dr, f, dfdx, dfdv
 
 
-@numba.njit(cache=True, inline="always")
-def _newton_residual(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v1):
-    """:func:`_residual`, inlined into the plain Newton loop of :func:`_solve_step` (its one call
-    site there), so that the common path makes no call with array arguments."""
-    dx = 0.5 * h * (v0 + v1)
-    f, dfdx, dfdv = _path_step(code, p, s, mid, scratch, h, v0, v1, dx)
-    r = m * (2.0 * (v1 - v0) / h - a0) + f + kd * (x0 + dx - u1) + cd * (v1 - du1) - fext1
-    dr = 2.0 * m / h + dfdx * 0.5 * h + dfdv + kd * 0.5 * h + cd
-    return r, dr, f, dfdx, dfdv
-
-
-@numba.njit(cache=True)
-def _solve_step(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, f0, fext1, u1, du1, fscale, kf, cf):
+def _solve_step(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, f0, fext1, u1, du1, fscale, kf, cf):
     """v1 and the end-of-step friction force; ``scratch`` receives the new state.
 
     ``kf``, ``cf``: the friction's dF/d(dx) and dF/dv at the previous step, for the predictor
@@ -129,12 +104,12 @@ def _solve_step(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, f0, fext1, u
     tolr = RESIDUAL_TOL * (abs(fext1) + fscale + m * abs(a0) + abs(kd * (x0 - u1)) + 1e-300)
     v = vstar
     for _ in range(6):
-        r, dr, f, kf, cf = _newton_residual(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v)
+        r, dr, f, kf, cf = _residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v)
         if abs(r) <= tolr:
             return v, f, kf, cf
         v = v - r / dr
     vstar = (rhs - f0) / lin
-    r, dr, f, kf, cf = _residual(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, vstar)
+    r, dr, f, kf, cf = _residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, vstar)
     if abs(r) <= tolr:
         return vstar, f, kf, cf
     d = (abs(f0) + fscale) / lin + 1e-300
@@ -142,7 +117,7 @@ def _solve_step(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, f0, fext1, u
         lo = vstar
         hi = vstar + d
         for _ in range(200):
-            rh, drh, fh, kf, cf = _residual(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, hi)
+            rh, drh, fh, kf, cf = _residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, hi)
             if rh >= 0:
                 break
             lo = hi
@@ -152,7 +127,7 @@ def _solve_step(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, f0, fext1, u
         hi = vstar
         lo = vstar - d
         for _ in range(200):
-            rl, drl, fl, kf, cf = _residual(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, lo)
+            rl, drl, fl, kf, cf = _residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, lo)
             if rl <= 0:
                 break
             hi = lo
@@ -163,7 +138,7 @@ def _solve_step(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, f0, fext1, u
         vn = v - r / dr if dr > 0 else 0.5 * (lo + hi)
         if not (lo < vn < hi):
             vn = 0.5 * (lo + hi)
-        r, dr, f, kf, cf = _residual(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, vn)
+        r, dr, f, kf, cf = _residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, vn)
         if abs(r) <= tolr or abs(vn - v) <= 1e-15 * (abs(vn) + abs(v0)) + 1e-300:
             return vn, f, kf, cf
         if r < 0:
@@ -173,69 +148,11 @@ def _solve_step(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, f0, fext1, u
         v = vn
         if hi - lo <= 1e-15 * (abs(lo) + abs(hi)) + 1e-300:
             break
-    r, dr, f, kf, cf = _residual(code, p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v)
+    r, dr, f, kf, cf = _residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v)
     return v, f, kf, cf
 
 
-@numba.njit(cache=True)
-def _static_slip(p, h, lin_extra, m, r0):
-    """Root of the slip equation ``r0 + (2m/h + lin_extra) v + sgn(v) g(|v|) + sigma2 v = 0``."""
-    fc, fs, vs, delta, sigma2 = p[0], p[1], p[2], p[3], p[4]
-    lin = 2.0 * m / h + lin_extra
-    sg = -1.0 if r0 > 0 else 1.0
-    lo = 0.0
-    hi = abs(r0) / lin + 1e-300
-    for _ in range(200):
-        rh = r0 + sg * (lin * hi + stribeck_force(hi, fc, fs, vs, delta) + sigma2 * hi)
-        if sg * rh >= 0.0:
-            break
-        lo = hi
-        hi *= 2.0
-    w = 0.5 * (lo + hi)
-    for _ in range(200):                                 # Newton safeguarded by bisection on |v|
-        rr = sg * r0 + lin * w + stribeck_force(w, fc, fs, vs, delta) + sigma2 * w
-        if rr < 0:
-            lo = w
-        else:
-            hi = w
-        dr = lin + stribeck_slope(w, fc, fs, vs, delta) + sigma2
-        wn = w - rr / dr if dr > 0 else 0.5 * (lo + hi)
-        if not (lo < wn < hi):
-            wn = 0.5 * (lo + hi)
-        if abs(wn - w) <= 1e-15 * w + 1e-300 or hi - lo <= 1e-15 * hi:
-            w = wn
-            break
-        w = wn
-    v1 = sg * w
-    return v1, sg * stribeck_force(w, fc, fs, vs, delta) + sigma2 * v1
-
-
-@numba.njit(cache=True)
-def _static_step(p, h, m, kd, cd, x0, v0, a0, f0, fext1, u1, du1):
-    """Set-valued Coulomb/Stribeck/viscous friction over one step: returns (x1, v1, f1).
-
-    Stick test exact at the end of the step. Break-away from rest is located inside the step: the
-    force needed to hold the carriage varies linearly over the step, so it reaches Fs at
-    ``theta = (Fs - |f0|) / (|f_end| - |f0|)``; the carriage then slides from rest, with zero
-    acceleration, over the rest of the step.
-    """
-    fs = p[1]
-    extra = kd * 0.5 * h + cd
-    r0 = m * (2.0 * (0.0 - v0) / h - a0) + kd * (x0 + 0.5 * h * v0 - u1) + cd * (0.0 - du1) - fext1
-    if abs(r0) <= fs:
-        return x0 + 0.5 * h * v0, 0.0, -r0              # stick: friction balances the rest
-    if v0 == 0.0 and abs(f0) <= fs and abs(r0) > abs(f0):
-        theta = (fs - abs(f0)) / (abs(r0) - abs(f0))
-        h2 = (1.0 - theta) * h
-        r2 = kd * (x0 - u1) + cd * (0.0 - du1) - fext1     # from rest, a = 0, over h2
-        v1, f1 = _static_slip(p, h2, kd * 0.5 * h2 + cd, m, r2)
-        return x0 + 0.5 * h2 * v1, v1, f1
-    v1, f1 = _static_slip(p, h, extra, m, r0)
-    return x0 + 0.5 * h * (v0 + v1), v1, f1
-
-
-@numba.njit(cache=True)
-def run_dynamic(code, p, state, h, m, kd, cd, fext, u, du, x0, v0, fscale, xs, vs, ff, carry, first):
+def run_dynamic(p, state, h, m, kd, cd, fext, u, du, x0, v0, fscale, xs, vs, ff, carry, first):
     """Integrate the carriage over ``len(fext) - 1`` steps; fills xs, vs, ff (friction force).
 
     ``carry`` = [a0, f0, kf, cf] is read (unless ``first``) and written back, so that a long record
@@ -247,12 +164,7 @@ def run_dynamic(code, p, state, h, m, kd, cd, fext, u, du, x0, v0, fscale, xs, v
     xs[0] = x0
     vs[0] = v0
     if first:
-        if code == 0:
-            f0 = fext[0] - kd * (x0 - u[0]) - cd * (v0 - du[0])
-            if v0 != 0.0 or abs(f0) > p[1]:
-                f0, _, _ = static_step(p, state, 0.0, h, v0, scratch)
-        else:
-            f0, _, _ = friction_step(code, p, state, 0.0, h, v0, scratch)
+        f0, _, _ = friction_step(p, state, 0.0, h, v0, scratch)
         a0 = (fext[0] - f0 - kd * (x0 - u[0]) - cd * (v0 - du[0])) / m
         kf = 0.0
         cf = 0.0
@@ -262,21 +174,10 @@ def run_dynamic(code, p, state, h, m, kd, cd, fext, u, du, x0, v0, fscale, xs, v
     x = x0
     v = v0
     for i in range(n - 1):
-        if code == 0:
-            x1, v1, f1 = _static_step(p, h, m, kd, cd, x, v, a0, f0, fext[i + 1], u[i + 1], du[i + 1])
-            a0 = (fext[i + 1] - f1 - kd * (x1 - u[i + 1]) - cd * (v1 - du[i + 1])) / m
-            x = x1
-            v = v1
-            f0 = f1
-            xs[i + 1] = x
-            vs[i + 1] = v
-            ff[i + 1] = f1
-            continue
-        else:
-            v1, f1, kf, cf = _solve_step(code, p, state, scratch, mid, h, m, kd, cd, x, v, a0, f0, fext[i + 1],
-                                         u[i + 1], du[i + 1], fscale, kf, cf)
-            for j in range(state.shape[0]):
-                state[j] = scratch[j]
+        v1, f1, kf, cf = _solve_step(p, state, scratch, mid, h, m, kd, cd, x, v, a0, f0, fext[i + 1],
+                                     u[i + 1], du[i + 1], fscale, kf, cf)
+        for j in range(state.shape[0]):
+            state[j] = scratch[j]
         a1 = 2.0 * (v1 - v) / h - a0
         x = x + 0.5 * h * (v + v1)
         v = v1
@@ -292,17 +193,205 @@ def run_dynamic(code, p, state, h, m, kd, cd, fext, u, du, x0, v0, fscale, xs, v
     return state
 
 
-@numba.njit(cache=True)
-def run_kinematic(code, p, state, h, x, v, ff):
+
+def run_dynamic_set_valued(p, state, h, m, kd, cd, fext, u, du, x0, v0, fscale, xs, vs, ff, carry, first):
+    """:func:`run_dynamic` for set-valued friction: the model's ``dynamic_step`` advances the
+    carriage itself (stick test and break-away, :mod:`lmguide.friction.static`); ``p[1]`` is the
+    break-away force."""
+    n = fext.shape[0]
+    scratch = np.empty_like(state)
+    mid = np.empty_like(state)
+    xs[0] = x0
+    vs[0] = v0
+    if first:
+        f0 = fext[0] - kd * (x0 - u[0]) - cd * (v0 - du[0])
+        if v0 != 0.0 or abs(f0) > p[1]:
+            f0, _, _ = friction_step(p, state, 0.0, h, v0, scratch)
+        a0 = (fext[0] - f0 - kd * (x0 - u[0]) - cd * (v0 - du[0])) / m
+        kf = 0.0
+        cf = 0.0
+    else:
+        a0, f0, kf, cf = carry[0], carry[1], carry[2], carry[3]
+    ff[0] = f0
+    x = x0
+    v = v0
+    for i in range(n - 1):
+        x1, v1, f1 = dynamic_step(p, h, m, kd, cd, x, v, a0, f0, fext[i + 1], u[i + 1], du[i + 1])
+        a0 = (fext[i + 1] - f1 - kd * (x1 - u[i + 1]) - cd * (v1 - du[i + 1])) / m
+        x = x1
+        v = v1
+        f0 = f1
+        xs[i + 1] = x
+        vs[i + 1] = v
+        ff[i + 1] = f1
+    carry[0] = a0
+    carry[1] = f0
+    carry[2] = kf
+    carry[3] = cf
+    return state
+
+
+
+def run_kinematic(p, state, h, x, v, ff):
     """Friction force along a prescribed path x[i], v[i] on a uniform time grid of step h."""
     n = x.shape[0]
     scratch = np.empty_like(state)
-    f, _, _ = friction_step(code, p, state, 0.0, h, v[0], scratch)
+    f, _, _ = friction_step(p, state, 0.0, h, v[0], scratch)
     ff[0] = f
     for i in range(n - 1):
         # the samples define the path (linear between them): no reversal is inferred inside a step
-        f, _, _ = friction_step(code, p, state, x[i + 1] - x[i], h, v[i + 1], scratch)
+        f, _, _ = friction_step(p, state, x[i + 1] - x[i], h, v[i + 1], scratch)
         for j in range(state.shape[0]):
             state[j] = scratch[j]
         ff[i + 1] = f
     return state
+
+
+_SMOOTH = ("_path_step", "_residual", "_solve_step", "run_dynamic", "run_kinematic")
+_SET_VALUED = ("run_dynamic_set_valued", "run_kinematic")
+
+
+def _compiled_callees(disp, seen):
+    """``disp`` and, recursively, every numba dispatcher its Python source names as a global."""
+    if id(disp) in seen:
+        return
+    seen[id(disp)] = disp
+    fn = disp.py_func
+    codes = [fn.__code__]
+    names = set()
+    while codes:
+        c = codes.pop()
+        names.update(c.co_names)
+        codes.extend(k for k in c.co_consts if isinstance(k, types.CodeType))
+    for n in sorted(names):
+        obj = fn.__globals__.get(n)
+        if isinstance(obj, numba.core.dispatcher.Dispatcher):
+            _compiled_callees(obj, seen)
+
+
+def _source_tag(name: str, functions) -> str:
+    """``name`` as an identifier plus a hash of the source of ``functions`` and of their compiled
+    callees: the cache key of a model's kernel (numba itself only checks this module's file)."""
+    seen = {}
+    for f in functions:
+        _compiled_callees(f, seen)
+    h = hashlib.sha256()
+    for disp in sorted(seen.values(), key=lambda d: (d.py_func.__module__, d.py_func.__qualname__)):
+        fn = disp.py_func
+        h.update(f"{fn.__module__}.{fn.__qualname__}\n".encode())
+        try:
+            h.update(inspect.getsource(fn).encode())
+        except (OSError, TypeError):               # no source (e.g. built in a session): the bytecode
+            h.update(fn.__code__.co_code)
+    ident = "".join(c if c.isalnum() else "_" for c in name)
+    return f"{ident}_{h.hexdigest()[:12]}"
+
+
+def _copy(fn, glb: dict, tag: str):
+    """``fn`` with the globals ``glb``, under a qualified name ending in ``tag`` (its cache name)."""
+    new = types.FunctionType(fn.__code__, glb, f"{fn.__name__}__{tag}", fn.__defaults__, fn.__closure__)
+    new.__qualname__ = f"{fn.__qualname__}__{tag}"
+    new.__module__ = fn.__module__
+    new.__doc__ = fn.__doc__
+    return new
+
+
+class _Kernel:
+    """A compiled loop of one model; the first call in a process compiles it for its argument types
+    (or loads it from numba's cache) and says on stderr when that is a compile."""
+
+    def __init__(self, disp, label: str):
+        self._disp, self._label, self._ready = disp, label, False
+        self.__doc__ = disp.py_func.__doc__
+
+    def _cache_dir(self):
+        try:
+            return self._disp._cache._cache_path
+        except AttributeError:                     # pragma: no cover - numba internals moved
+            return None
+
+    def _in_cache(self, sig) -> bool:
+        """Whether numba's on-disk cache holds this kernel for ``sig`` (its index, for this source)."""
+        try:
+            index = self._disp._cache._cache_file._load_index()
+        except (AttributeError, OSError, EOFError):  # pragma: no cover - numba internals moved
+            return True                              # unknown: say nothing
+        return any(key[0] == sig for key in index)
+
+    def _prepare(self, args):
+        sig = tuple(numba.typeof(a) for a in args)
+        if sig not in self._disp.overloads:
+            if not self._in_cache(sig):
+                _say(f"lmguide: compiling the {self._label} once; it is cached in {self._cache_dir()}")
+            self._disp.compile(sig)
+        self._ready = True
+
+    def __call__(self, *args):
+        if not self._ready:
+            self._prepare(args)
+        return self._disp(*args)
+
+    @property
+    def dispatcher(self):
+        return self._disp
+
+
+def _say(text: str) -> None:
+    try:
+        sys.stderr.write(text + "\n")
+        sys.stderr.flush()
+    except (OSError, ValueError):                  # pragma: no cover - stderr closed
+        pass
+
+
+@dataclass(frozen=True)
+class Kernels:
+    """The compiled loops of one friction model (see :func:`run_dynamic` and :func:`run_kinematic`
+    for the arguments, without the model: it is compiled in)."""
+
+    name: str
+    run_dynamic: object
+    run_kinematic: object
+
+
+_KERNELS: dict = {}
+_LOCK = threading.Lock()
+
+
+def kernels_for(model) -> Kernels:
+    """The kernels of ``model``'s class, built on first use (compiled on their first call).
+
+    The model gives ``step_function`` (the compiled per-step update, see
+    :mod:`lmguide.friction.base`) and, when ``set_valued``, ``dynamic_step`` (its own step of the
+    carriage equation).
+    """
+    step = getattr(model, "step_function", None)
+    set_valued = bool(getattr(model, "set_valued", False))
+    dyn = getattr(model, "dynamic_step", None) if set_valued else None
+    key = (id(step), id(dyn))
+    with _LOCK:
+        if key in _KERNELS:
+            return _KERNELS[key][0]
+        from ..errors import InputError
+
+        if not isinstance(step, numba.core.dispatcher.Dispatcher) or (set_valued and not isinstance(
+                dyn, numba.core.dispatcher.Dispatcher)):
+            raise InputError(f"got {type(model).__name__} without a compiled step_function"
+                             f"{' and dynamic_step' if set_valued else ''}; expected numba.njit functions "
+                             "(see lmguide.friction.base)", "model")
+        name = getattr(model, "name", type(model).__name__)
+        tag = _source_tag(name, [step] + ([dyn] if dyn is not None else []))
+        glb = dict(globals())
+        glb["friction_step"] = step
+        if dyn is not None:
+            glb["dynamic_step"] = dyn
+        jitted = {}
+        for fname in (_SET_VALUED if set_valued else _SMOOTH):
+            fn = _copy(globals()[fname], glb, tag)
+            jitted[fname] = numba.njit(cache=True)(fn)
+            glb[fname] = jitted[fname]
+        dyn_loop = jitted["run_dynamic_set_valued" if set_valued else "run_dynamic"]
+        k = Kernels(name, _Kernel(dyn_loop, f"{name} friction kernel for a driven carriage"),
+                    _Kernel(jitted["run_kinematic"], f"{name} friction kernel for a prescribed path"))
+        _KERNELS[key] = (k, step, dyn)                # holding the functions keeps their ids unique
+        return k

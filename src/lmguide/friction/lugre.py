@@ -76,7 +76,6 @@ class LuGre(FrictionModel):
     stribeck_velocity_m_s: float = 0.001
     stribeck_exponent: float = 2.0
 
-    code = 2
     name = "lugre"
     fit_names = ("bristle_stiffness_n_per_m", "bristle_damping_n_s_per_m", "viscous_n_s_per_m")
 
@@ -103,7 +102,7 @@ class LuGre(FrictionModel):
 
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def lugre_step(p, s, dx, h, v_end, out):
     sigma0, sigma1, sigma2, fc, fs, vs, delta = p[0], p[1], p[2], p[3], p[4], p[5], p[6]
     z0 = s[0]
@@ -133,3 +132,6 @@ def lugre_step(p, s, dx, h, v_end, out):
     sv = 1.0 if v_end >= 0 else -1.0
     dfdv = sigma1 * (1.0 - sv * z1 / ge + abs(v_end) * z1 * dge / (ge * ge)) + sigma2
     return f, dfdx, dfdv
+
+
+LuGre.step_function = staticmethod(lugre_step)

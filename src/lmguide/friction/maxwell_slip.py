@@ -55,7 +55,6 @@ class MaxwellSlip(FrictionModel):
     slip_forces_n: tuple = (1.0,)
     viscous_n_s_per_m: float = 0.0
 
-    code = 4
     name = "maxwell-slip"
     rate_independent = True
     fit_names = ("viscous_n_s_per_m",)
@@ -111,7 +110,7 @@ class MaxwellSlip(FrictionModel):
         return np.zeros(self.n_elements)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def maxwell_slip_step(p, s, dx, h, v_end, out):
     n = int(p[1])
     f = 0.0
@@ -129,3 +128,6 @@ def maxwell_slip_step(p, s, dx, h, v_end, out):
         out[i] = fi
         f += fi
     return f + p[0] * v_end, kstick, p[0]
+
+
+MaxwellSlip.step_function = staticmethod(maxwell_slip_step)

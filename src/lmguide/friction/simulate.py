@@ -31,7 +31,7 @@ import numpy as np
 
 from ..errors import ConvergenceError, InputError
 from .base import FrictionModel, check_nonnegative, check_positive
-from .kernels import run_dynamic, run_kinematic
+from .kernels import kernels_for
 
 __all__ = ["Carriage", "SimulationResult", "simulate"]
 
@@ -200,6 +200,7 @@ def estimate_simulation(t_end_s: float, dt_s: float, *, two_runs: bool = False):
 
 def _run_once(model, carriage, t, force, drive_disp, disp, x0, v0, progress=None):
     h = float(t[1] - t[0])
+    kern = kernels_for(model)
     p = model.params()
     state = model.initial_state().astype(float).copy()
     ff = np.empty_like(t)
@@ -208,7 +209,7 @@ def _run_once(model, carriage, t, force, drive_disp, disp, x0, v0, progress=None
         x = np.asarray(disp.value(t), float)
         v = np.asarray(disp.rate(t), float)
         for i0, i1 in _chunks(n, progress):
-            run_kinematic(model.code, p, state, h, x[i0:i1 + 1], v[i0:i1 + 1], ff[i0:i1 + 1])
+            kern.run_kinematic(p, state, h, x[i0:i1 + 1], v[i0:i1 + 1], ff[i0:i1 + 1])
             if progress:
                 progress(i1, n - 1)
         applied = ff + carriage.mass_kg * np.asarray(disp.accel(t), float)
@@ -227,7 +228,7 @@ def _run_once(model, carriage, t, force, drive_disp, disp, x0, v0, progress=None
     carry = np.zeros(4)
     for i0, i1 in _chunks(n, progress):
         sl = slice(i0, i1 + 1)
-        run_dynamic(model.code, p, state, h, carriage.mass_kg, carriage.drive_stiffness_n_per_m,
+        kern.run_dynamic(p, state, h, carriage.mass_kg, carriage.drive_stiffness_n_per_m,
                     carriage.drive_damping_n_s_per_m, fext[sl], u[sl], du[sl], float(xs[i0]), float(vs[i0]),
                     fscale, xs[sl], vs[sl], ff[sl], carry, i0 == 0)
         if progress:
@@ -300,7 +301,7 @@ def simulate(model: FrictionModel, t_end_s: float, dt_s: float, *, carriage: Car
     if isinstance(extrapolate, bool) or not isinstance(extrapolate, (int, np.integer)) or not 0 <= extrapolate <= 4:
         raise InputError(f"got {extrapolate!r}; expected an integer number of Richardson levels from 0 to 4",
                          "extrapolate")
-    if extrapolate and model.code == 0:
+    if extrapolate and model.set_valued:
         raise InputError("got extrapolate > 0 with static friction; expected 0 (set-valued friction at rest "
                          "has no smooth error expansion)", "extrapolate")
     if extrapolate:

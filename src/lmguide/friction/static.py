@@ -24,9 +24,9 @@ import numba
 import numpy as np
 
 from .base import FrictionModel, check_nonnegative
-from .stribeck import check_stribeck, stribeck_force
+from .stribeck import check_stribeck, stribeck_force, stribeck_slope
 
-__all__ = ["StaticFriction", "static_step"]
+__all__ = ["StaticFriction", "static_step", "static_carriage_step"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -53,8 +53,8 @@ class StaticFriction(FrictionModel):
     stribeck_exponent: float = 2.0
     viscous_n_s_per_m: float = 0.4
 
-    code = 0
     name = "static"
+    set_valued = True
     fit_names = ("coulomb_force_n", "static_force_n", "viscous_n_s_per_m")
 
     def __post_init__(self):
@@ -84,3 +84,66 @@ def static_step(p, s, dx, h, v_end, out):
         return 0.0, 0.0, p[4]
     g = stribeck_force(v_end, p[0], p[1], p[2], p[3])
     return math.copysign(g, v_end) + p[4] * v_end, 0.0, p[4]
+
+
+@numba.njit(cache=True)
+def _static_slip(p, h, lin_extra, m, r0):
+    """Root of the slip equation ``r0 + (2m/h + lin_extra) v + sgn(v) g(|v|) + sigma2 v = 0``."""
+    fc, fs, vs, delta, sigma2 = p[0], p[1], p[2], p[3], p[4]
+    lin = 2.0 * m / h + lin_extra
+    sg = -1.0 if r0 > 0 else 1.0
+    lo = 0.0
+    hi = abs(r0) / lin + 1e-300
+    for _ in range(200):
+        rh = r0 + sg * (lin * hi + stribeck_force(hi, fc, fs, vs, delta) + sigma2 * hi)
+        if sg * rh >= 0.0:
+            break
+        lo = hi
+        hi *= 2.0
+    w = 0.5 * (lo + hi)
+    for _ in range(200):                                 # Newton safeguarded by bisection on |v|
+        rr = sg * r0 + lin * w + stribeck_force(w, fc, fs, vs, delta) + sigma2 * w
+        if rr < 0:
+            lo = w
+        else:
+            hi = w
+        dr = lin + stribeck_slope(w, fc, fs, vs, delta) + sigma2
+        wn = w - rr / dr if dr > 0 else 0.5 * (lo + hi)
+        if not (lo < wn < hi):
+            wn = 0.5 * (lo + hi)
+        if abs(wn - w) <= 1e-15 * w + 1e-300 or hi - lo <= 1e-15 * hi:
+            w = wn
+            break
+        w = wn
+    v1 = sg * w
+    return v1, sg * stribeck_force(w, fc, fs, vs, delta) + sigma2 * v1
+
+
+@numba.njit(cache=True)
+def static_carriage_step(p, h, m, kd, cd, x0, v0, a0, f0, fext1, u1, du1):
+    """One trapezoidal step of the carriage with set-valued Coulomb/Stribeck/viscous friction:
+    returns (x1, v1, f1) (the ``dynamic_step`` of :class:`StaticFriction`, see
+    :mod:`lmguide.friction.kernels`).
+
+    Stick test exact at the end of the step. Break-away from rest is located inside the step: the
+    force needed to hold the carriage varies linearly over the step, so it reaches Fs at
+    ``theta = (Fs - |f0|) / (|f_end| - |f0|)``; the carriage then slides from rest, with zero
+    acceleration, over the rest of the step.
+    """
+    fs = p[1]
+    extra = kd * 0.5 * h + cd
+    r0 = m * (2.0 * (0.0 - v0) / h - a0) + kd * (x0 + 0.5 * h * v0 - u1) + cd * (0.0 - du1) - fext1
+    if abs(r0) <= fs:
+        return x0 + 0.5 * h * v0, 0.0, -r0              # stick: friction balances the rest
+    if v0 == 0.0 and abs(f0) <= fs and abs(r0) > abs(f0):
+        theta = (fs - abs(f0)) / (abs(r0) - abs(f0))
+        h2 = (1.0 - theta) * h
+        r2 = kd * (x0 - u1) + cd * (0.0 - du1) - fext1     # from rest, a = 0, over h2
+        v1, f1 = _static_slip(p, h2, kd * 0.5 * h2 + cd, m, r2)
+        return x0 + 0.5 * h2 * v1, v1, f1
+    v1, f1 = _static_slip(p, h, extra, m, r0)
+    return x0 + 0.5 * h * (v0 + v1), v1, f1
+
+
+StaticFriction.step_function = staticmethod(static_step)
+StaticFriction.dynamic_step = staticmethod(static_carriage_step)

@@ -27,7 +27,7 @@ def stribeck_force(v, fc, fs, vs, delta):
     return fc + (fs - fc) * math.exp(-abs(r) ** delta)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def stribeck_slope(v, fc, fs, vs, delta):
     """dg/dv [N s/m] of :func:`stribeck_force` (0 at v = 0 for delta > 1)."""
     if v == 0.0:
@@ -38,7 +38,7 @@ def stribeck_slope(v, fc, fs, vs, delta):
     return -(fs - fc) * e * delta * r ** (delta - 1.0) * sg / vs
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def stribeck_force_slope(v, fc, fs, vs, delta):
     """(g(v), dg/dv) with one exponential."""
     if delta == 2.0:                       # the common case, without pow()

@@ -35,7 +35,7 @@ from scipy.signal import savgol_filter
 
 from ...errors import InputError
 from ...friction import FrictionModel, MaxwellSlip
-from ...friction.kernels import run_kinematic
+from ...friction.kernels import kernels_for
 from .records import Record
 
 __all__ = ["FitResult", "predict_force", "fit_model", "fit_maxwell_slip", "fit_gms", "velocity", "acceleration"]
@@ -88,15 +88,14 @@ def predict_force(model: FrictionModel, record: Record, *, include_inertia: bool
     v = velocity(r)
     f = np.empty_like(r.t_s)
     state = model.initial_state().astype(float)
+    run, p = kernels_for(model).run_kinematic, model.params()
     if history == "repeat":
         # virgin at the centre of the record's range, moved to its start, then along it once
         centre = 0.5 * (r.disp_m.max() + r.disp_m.min())
-        run_kinematic(model.code, model.params(), state, h, np.array([centre, r.disp_m[0]]), np.zeros(2),
-                      np.empty(2))
-        run_kinematic(model.code, model.params(), state, h, r.disp_m.copy(), v, f)
-        run_kinematic(model.code, model.params(), state, h, np.array([r.disp_m[-1], r.disp_m[0]]), v[[-1, 0]],
-                      np.empty(2))
-    run_kinematic(model.code, model.params(), state, h, r.disp_m.copy(), v, f)
+        run(p, state, h, np.array([centre, r.disp_m[0]]), np.zeros(2), np.empty(2))
+        run(p, state, h, r.disp_m.copy(), v, f)
+        run(p, state, h, np.array([r.disp_m[-1], r.disp_m[0]]), v[[-1, 0]], np.empty(2))
+    run(p, state, h, r.disp_m.copy(), v, f)
     if include_inertia:
         f = f + mass_kg * acceleration(r)
     return np.interp(record.t_s, r.t_s, f) if r is not record else f
