@@ -8,7 +8,8 @@ solved (1) by ``lmguide.friction.simulate`` and (2) by ``solve_ivp`` (LSODA) on 
 (rtol 1e-11) is the reference. Each solver's accuracy knob (lmguide: the step, from 10 ms; solve_ivp:
 rtol, from 1e-3, with atol = rtol x 1e-5 m) is tightened by factors of sqrt(2) / sqrt(10) until the
 maximum displacement error at the reference's 2001 times is below the target (1e-4 of the
-displacement range); the wall time of that run (best of 3, compiled code warmed up) is compared.
+displacement range); the wall time of that run (best of 3, compiled code warmed up: the inlined kernel variant,
+``Kernels.prefer_fast``) is compared.
 solve_ivp gives its values at those times from its own dense output (``t_eval``), lmguide from its
 cubic Hermite dense output (``SimulationResult.disp_at``). lmguide is tried plainly and with
 Richardson extrapolation (``extrapolate=1`` and ``2``); the fastest that meets the target is
@@ -17,6 +18,14 @@ abruptly at t = 0 (which rings the pre-sliding mode), and switched on smoothly o
 lmguide's virtual hysteresis tests do). Then the 10-element Maxwell-slip model is timed on a long record
 (element-steps per second), driven by a force (implicit solve) and by a prescribed displacement.
 All figures are measured in this run; nothing is hard-coded.
+
+    python benchmarks/bench_friction.py --cold-start
+
+instead times every ``lmguide friction`` command as a user meets it: run twice in a fresh process
+with an empty numba cache folder (``NUMBA_CACHE_DIR``, a new temporary folder), wall and CPU time
+(user + system of the child) of the first run (compiles the kernels it needs) and of the second
+(loads them), and, as the share that is not friction's, the time of ``lmguide --help`` (imports,
+command-line set-up) in the same run. On a shared machine the CPU time is the steadier figure.
 """
 
 from __future__ import annotations
@@ -31,6 +40,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
 import lmguide.friction as F  # noqa: E402
+from lmguide.friction.kernels import kernels_for  # noqa: E402
 from lmguide.friction.ode import reference_solution  # noqa: E402
 
 MS10 = F.MaxwellSlip(tuple(np.geomspace(3e5, 1e4, 10)), tuple(np.linspace(0.1, 0.8, 10)))
@@ -50,10 +60,59 @@ def best_of(fn, n=3):
     return best, out
 
 
+COMMANDS = [["friction", "simulate"], ["friction", "simulate", "-m", "maxwell-slip"],
+            ["friction", "simulate", "-m", "gms", "--cycles", "2"], ["friction", "simulate", "-m", "static"],
+            ["friction", "sweep"], ["friction", "sweep", "-m", "lugre", "--forces", "0.5,1"],
+            ["friction", "fit", "--synthetic"], ["friction", "fit", "--synthetic", "--compare"],
+            ["friction", "first-mode"], ["friction", "first-mode", "-m", "dahl"]]
+
+
+def _timed(cmd, env):
+    import os
+    import resource
+    import subprocess
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    if p.returncode != 0:
+        raise SystemExit(f"{' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
+    return wall, cpu, p.stderr
+
+
+def cold_start():
+    import os
+    import tempfile
+
+    src = str(Path(__file__).resolve().parents[1] / "src")
+    env = dict(os.environ, PYTHONPATH=src + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    print(f"load average at start: {' '.join(f'{x:.2f}' for x in os.getloadavg())} ({os.cpu_count()} cores)")
+    with tempfile.TemporaryDirectory(prefix="lmguide-numba-") as base:
+        env["NUMBA_CACHE_DIR"] = os.path.join(base, "help")
+        w, c, _ = _timed([sys.executable, "-m", "lmguide", "--help"], env)
+        print(f"lmguide --help (imports and set-up, no friction): {w:.2f} s wall, {c:.2f} s CPU\n")
+        print(f"{'command':48s} {'first wall':>10s} {'first CPU':>10s} {'second wall':>11s} {'second CPU':>10s}"
+              "  compiled")
+        for i, args in enumerate(COMMANDS):
+            env["NUMBA_CACHE_DIR"] = os.path.join(base, str(i))            # empty: nothing compiled yet
+            cmd = [sys.executable, "-m", "lmguide", *args]
+            w1, c1, err1 = _timed(cmd, env)
+            w2, c2, _ = _timed(cmd, env)
+            said = sum(1 for line in err1.splitlines() if "compiling the" in line)
+            print(f"{'lmguide ' + ' '.join(args):48s} {w1:9.2f}s {c1:9.2f}s {w2:10.2f}s {c2:9.2f}s  {said} kernel(s)")
+    print(f"load average at end: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="shorter long-record test")
+    ap.add_argument("--cold-start", action="store_true", help="time each friction command's first and second run")
     args = ap.parse_args(argv)
+    if args.cold_start:
+        return cold_start()
     car = F.Carriage(1.0)
     t_end = 1.0 if args.quick else 5.0          # 2 or 10 cycles at 2 Hz
     t = np.linspace(0, t_end, 2001)
@@ -66,6 +125,7 @@ def main(argv=None):
             drive = F.Sine(amp, 2.0, ramp_s=ramp)
             x_ref, _, _ = reference_solution(model, t, carriage=car, force=drive, rtol=1e-11, atol=1e-16)
             target = 1e-4 * np.ptp(x_ref)
+            kernels_for(model).prefer_fast()        # the inlined kernels, compiled here (see kernels.py)
             F.simulate(model, 0.01, 1e-4, carriage=car, force=drive)          # compile
             lm = []
             for k in (0, 1, 2):
@@ -94,7 +154,9 @@ def main(argv=None):
     n_steps = 200_000 if args.quick else 2_000_000
     dt = 1e-5
     t_end = n_steps * dt
+    kernels_for(MS10).prefer_fast()
     F.simulate(MS10, 0.01, dt, carriage=car, force=F.Sine(3.0, 5.0))
+    F.simulate(MS10, 0.01, dt, disp=F.Sine(5e-5, 5.0))
     t_dyn, _ = best_of(lambda: F.simulate(MS10, t_end, dt, carriage=car, force=F.Sine(3.0, 5.0)))
     t_kin, _ = best_of(lambda: F.simulate(MS10, t_end, dt, disp=F.Sine(5e-5, 5.0)))
     print(f"\n10-element Maxwell-slip, {n_steps:.3g} steps (wall time includes building the input arrays):")

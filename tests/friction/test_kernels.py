@@ -41,3 +41,32 @@ def test_exact_updates_do_not_depend_on_how_a_step_is_split():
             model.step_function(p, s, 3e-8, 1e-6, 0.0, out)
             s[:] = out
         assert np.allclose(one, s, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("model", [F.LuGre(), F.GeneralizedMaxwellSlip((1e5, 3e4), (0.4, 0.6))],
+                         ids=lambda m: m.name)
+def test_quick_and_inlined_kernels_give_the_same_bits(model):
+    """The two compiled variants of a model's kernels (see lmguide.friction.kernels) differ only in
+    what numba inlines: the same floating-point operations, so the same results bit for bit."""
+    from lmguide.friction.kernels import kernels_for
+
+    k = kernels_for(model)
+    n = 4001
+    h = 2.0 / (n - 1)
+    t = np.arange(n) * h
+    fext = 1.2 * model.breakaway_force_n * np.sin(2 * np.pi * 2.0 * t)
+    outs = {}
+    for variant in ("quick", "fast"):
+        xs, vs, ff = np.empty(n), np.empty(n), np.empty(n)
+        args = (model.params(), model.initial_state().astype(float), h, 1.0, 2e3, 1.0, fext, 1e-5 * t,
+                np.full(n, 1e-5), 0.0, 0.0, model.breakaway_force_n, xs, vs, ff, np.zeros(4), True)
+        used = k.run_dynamic.prepare(*args, variant=variant)
+        k.run_dynamic._variants[used](*args)
+        fk = np.empty(n)
+        kargs = (model.params(), model.initial_state().astype(float), h, 3e-5 * np.sin(7 * t),
+                 21e-5 * np.cos(7 * t), fk)
+        used_k = k.run_kinematic.prepare(*kargs, variant=variant)
+        k.run_kinematic._variants[used_k](*kargs)
+        assert used == used_k == variant
+        outs[variant] = np.concatenate([xs, vs, ff, fk])
+    assert np.array_equal(outs["quick"], outs["fast"])

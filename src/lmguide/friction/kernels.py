@@ -59,7 +59,7 @@ def _path_step(p, s, mid, out, h, v0, v1, dx):
     ``tau = h v0 / (v0 - v1)``: forward by ``v0 tau / 2`` ending at rest, then the rest of ``dx``.
     The reversal (where elements re-stick and the slope at reversal starts) is so located exactly.
     """
-    # one call site of friction_step: the split runs it twice in a loop
+    # one call site of the (inlined) step: the split runs it twice in a loop
     nseg = 1
     d1, h1, ve1 = dx, h, v1
     if v0 * v1 < 0.0:
@@ -76,11 +76,21 @@ def _path_step(p, s, mid, out, h, v0, v1, dx):
             src = mid
             dst = out
             d1, h1, ve1 = dx - d1, h - h1, v1
-        f, dfdx, dfdv = friction_step(p, src, d1, h1, ve1, dst)
+        f, dfdx, dfdv = inline_step(p, src, d1, h1, ve1, dst)
     return f, dfdx, dfdv
 
 
 def _residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v1):
+    dx = 0.5 * h * (v0 + v1)
+    f, dfdx, dfdv = _path_step(p, s, mid, scratch, h, v0, v1, dx)
+    r = m * (2.0 * (v1 - v0) / h - a0) + f + kd * (x0 + dx - u1) + cd * (v1 - du1) - fext1
+    dr = 2.0 * m / h + dfdx * 0.5 * h + dfdv + kd * 0.5 * h + cd
+    return r, dr, f, dfdx, dfdv
+
+
+def _newton_residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v1):
+    """:func:`_residual`, inlined into the plain Newton loop of :func:`_solve_step` (its one call
+    site there), so that the common path makes no call with array arguments."""
     dx = 0.5 * h * (v0 + v1)
     f, dfdx, dfdv = _path_step(p, s, mid, scratch, h, v0, v1, dx)
     r = m * (2.0 * (v1 - v0) / h - a0) + f + kd * (x0 + dx - u1) + cd * (v1 - du1) - fext1
@@ -104,7 +114,7 @@ def _solve_step(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, f0, fext1, u1, du1
     tolr = RESIDUAL_TOL * (abs(fext1) + fscale + m * abs(a0) + abs(kd * (x0 - u1)) + 1e-300)
     v = vstar
     for _ in range(6):
-        r, dr, f, kf, cf = _residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v)
+        r, dr, f, kf, cf = _newton_residual(p, s, scratch, mid, h, m, kd, cd, x0, v0, a0, fext1, u1, du1, v)
         if abs(r) <= tolr:
             return v, f, kf, cf
         v = v - r / dr
@@ -240,14 +250,16 @@ def run_kinematic(p, state, h, x, v, ff):
     ff[0] = f
     for i in range(n - 1):
         # the samples define the path (linear between them): no reversal is inferred inside a step
-        f, _, _ = friction_step(p, state, x[i + 1] - x[i], h, v[i + 1], scratch)
+        f, _, _ = inline_step(p, state, x[i + 1] - x[i], h, v[i + 1], scratch)
         for j in range(state.shape[0]):
             state[j] = scratch[j]
         ff[i + 1] = f
     return state
 
 
-_SMOOTH = ("_path_step", "_residual", "_solve_step", "run_dynamic", "run_kinematic")
+_SMOOTH = ("_path_step", "_residual", "_newton_residual", "_solve_step", "run_dynamic", "run_kinematic")
+#: inlined by numba where they are called (the model's step is, inside :func:`_path_step`)
+_INLINE = ("_path_step", "_newton_residual")
 _SET_VALUED = ("run_dynamic_set_valued", "run_kinematic")
 
 
@@ -296,44 +308,73 @@ def _copy(fn, glb: dict, tag: str):
     return new
 
 
+#: Steps of one call from which the inlined variant is compiled even when it is not cached: it saves
+#: about 0.3 us a step (measured, 10-element GMS and LuGre) and costs about 6-9 s more to compile.
+FAST_MIN_STEPS = 20_000_000
+
+
+def _in_cache(disp, sig) -> bool:
+    """Whether numba's on-disk cache holds ``disp`` for ``sig`` (its index, for the current source)."""
+    try:
+        index = disp._cache._cache_file._load_index()
+    except (AttributeError, OSError, EOFError):      # pragma: no cover - numba internals moved
+        return False
+    return any(key[0] == sig for key in index)
+
+
+def _cache_dir(disp):
+    try:
+        return disp._cache._cache_path
+    except AttributeError:                           # pragma: no cover - numba internals moved
+        return None
+
+
 class _Kernel:
-    """A compiled loop of one model; the first call in a process compiles it for its argument types
-    (or loads it from numba's cache) and says on stderr when that is a compile."""
+    """A compiled loop of one model in two variants with bit-identical results: ``quick`` (the
+    model's step is called: quick to compile) and ``fast`` (the step, the reversal split and the
+    Newton residual inlined by numba: no array arguments passed per step, faster per step, slower
+    to compile). A call runs ``fast`` where it is compiled in this process or in numba's on-disk
+    cache, or where the call has at least :data:`FAST_MIN_STEPS` steps; else ``quick``. Each is
+    compiled on first use for the call's argument types (or loaded from the cache), and a compile
+    says so on stderr."""
 
-    def __init__(self, disp, label: str):
-        self._disp, self._label, self._ready = disp, label, False
-        self.__doc__ = disp.py_func.__doc__
+    def __init__(self, quick, fast, label: str, steps_arg: int):
+        self._variants = {"quick": quick, "fast": fast}
+        self._label, self._steps_arg = label, steps_arg
+        self._ready = {}                             # signature -> the variant chosen for it
+        self.prefer_fast = False
+        self.__doc__ = quick.py_func.__doc__
 
-    def _cache_dir(self):
-        try:
-            return self._disp._cache._cache_path
-        except AttributeError:                     # pragma: no cover - numba internals moved
-            return None
+    def _compile(self, variant: str, sig) -> None:
+        disp = self._variants[variant]
+        if sig not in disp.overloads:
+            if not _in_cache(disp, sig):
+                what = "" if variant == "quick" else " (inlined variant, faster per step)"
+                _say(f"lmguide: compiling the {self._label}{what} once; it is cached in {_cache_dir(disp)}")
+            disp.compile(sig)
 
-    def _in_cache(self, sig) -> bool:
-        """Whether numba's on-disk cache holds this kernel for ``sig`` (its index, for this source)."""
-        try:
-            index = self._disp._cache._cache_file._load_index()
-        except (AttributeError, OSError, EOFError):  # pragma: no cover - numba internals moved
-            return True                              # unknown: say nothing
-        return any(key[0] == sig for key in index)
-
-    def _prepare(self, args):
+    def prepare(self, *args, variant: str | None = None) -> str:
+        """Compile (or load) the variant for these arguments' types; returns which one runs them."""
         sig = tuple(numba.typeof(a) for a in args)
-        if sig not in self._disp.overloads:
-            if not self._in_cache(sig):
-                _say(f"lmguide: compiling the {self._label} once; it is cached in {self._cache_dir()}")
-            self._disp.compile(sig)
-        self._ready = True
+        if variant is None and self.prefer_fast:
+            variant = "fast"
+        if variant is None:
+            fast = self._variants["fast"]
+            steps = np.shape(args[self._steps_arg])[0] if self._steps_arg is not None else 0
+            variant = "fast" if (sig in fast.overloads or steps >= FAST_MIN_STEPS or _in_cache(fast, sig)) \
+                else "quick"
+        self._compile(variant, sig)
+        if variant == "fast" or sig not in self._ready:
+            self._ready[sig] = variant
+        return self._ready[sig]
 
     def __call__(self, *args):
-        if not self._ready:
-            self._prepare(args)
-        return self._disp(*args)
-
-    @property
-    def dispatcher(self):
-        return self._disp
+        sig = tuple(numba.typeof(a) for a in args) if self._ready else None
+        variant = self._ready.get(sig) if sig is not None else None
+        if variant is None or (variant == "quick" and self._steps_arg is not None
+                               and np.shape(args[self._steps_arg])[0] >= FAST_MIN_STEPS):
+            variant = self.prepare(*args)
+        return self._variants[variant](*args)
 
 
 def _say(text: str) -> None:
@@ -352,6 +393,12 @@ class Kernels:
     name: str
     run_dynamic: object
     run_kinematic: object
+
+    def prefer_fast(self) -> "Kernels":
+        """Run the inlined variant from now on in this process, whatever the length of a call
+        (benchmarks, long studies: its compile is then paid once up front)."""
+        self.run_dynamic.prefer_fast = self.run_kinematic.prefer_fast = True
+        return self
 
 
 _KERNELS: dict = {}
@@ -381,17 +428,28 @@ def kernels_for(model) -> Kernels:
                              "(see lmguide.friction.base)", "model")
         name = getattr(model, "name", type(model).__name__)
         tag = _source_tag(name, [step] + ([dyn] if dyn is not None else []))
-        glb = dict(globals())
-        glb["friction_step"] = step
-        if dyn is not None:
-            glb["dynamic_step"] = dyn
-        jitted = {}
-        for fname in (_SET_VALUED if set_valued else _SMOOTH):
-            fn = _copy(globals()[fname], glb, tag)
-            jitted[fname] = numba.njit(cache=True)(fn)
-            glb[fname] = jitted[fname]
-        dyn_loop = jitted["run_dynamic_set_valued" if set_valued else "run_dynamic"]
-        k = Kernels(name, _Kernel(dyn_loop, f"{name} friction kernel for a driven carriage"),
-                    _Kernel(jitted["run_kinematic"], f"{name} friction kernel for a prescribed path"))
+        variants = {}
+        for variant in ("quick", "fast"):
+            glb = dict(globals())
+            glb["friction_step"] = step
+            if variant == "fast":
+                glb["inline_step"] = numba.njit(cache=True, inline="always")(
+                    _copy(step.py_func, step.py_func.__globals__, f"{tag}_inline"))
+            else:
+                glb["inline_step"] = step
+            if dyn is not None:
+                glb["dynamic_step"] = dyn
+            jitted = {}
+            for fname in (_SET_VALUED if set_valued else _SMOOTH):
+                fn = _copy(globals()[fname], glb, f"{tag}_{variant}")
+                opts = {"inline": "always"} if variant == "fast" and fname in _INLINE else {}
+                jitted[fname] = numba.njit(cache=True, **opts)(fn)
+                glb[fname] = jitted[fname]
+            variants[variant] = jitted
+        dyn_name = "run_dynamic_set_valued" if set_valued else "run_dynamic"
+        k = Kernels(name, _Kernel(variants["quick"][dyn_name], variants["fast"][dyn_name],
+                                  f"{name} friction kernel for a driven carriage", 6),
+                    _Kernel(variants["quick"]["run_kinematic"], variants["fast"]["run_kinematic"],
+                            f"{name} friction kernel for a prescribed path", 3))
         _KERNELS[key] = (k, step, dyn)                # holding the functions keeps their ids unique
         return k

@@ -8,14 +8,29 @@
 - :mod:`.carry_over` : the paper's test of a fit at 0.5 N carried over to the other forces.
 """
 
-from .carry_over import CarryOver, carry_over
-from .first_mode import describing_function, first_mode_vs_force, resonance_time_domain
-from .hysteresis import force_sweep, frequency_sweep, hysteresis_test
-from .identify import FitResult, fit_gms, fit_maxwell_slip, fit_model, predict_force
-from .loops import loop_metrics, one_dof_frequency_hz
-from .records import Record, read_record, write_record
+import importlib
 
-__all__ = ["loop_metrics", "one_dof_frequency_hz", "hysteresis_test", "force_sweep", "frequency_sweep",
-           "describing_function", "first_mode_vs_force", "resonance_time_domain", "Record", "read_record",
-           "write_record", "fit_model", "fit_maxwell_slip", "fit_gms", "FitResult", "predict_force", "carry_over",
-           "CarryOver"]
+#: each public name and the module it lives in: imported on first use, so that a command pays only
+#: for what it uses (identification pulls in scipy.optimize and scipy.signal)
+_WHERE = {"CarryOver": "carry_over", "carry_over": "carry_over",
+          "describing_function": "first_mode", "first_mode_vs_force": "first_mode",
+          "resonance_time_domain": "first_mode",
+          "force_sweep": "hysteresis", "frequency_sweep": "hysteresis", "hysteresis_test": "hysteresis",
+          "FitResult": "identify", "fit_gms": "identify", "fit_maxwell_slip": "identify", "fit_model": "identify",
+          "predict_force": "identify",
+          "loop_metrics": "loops", "one_dof_frequency_hz": "loops",
+          "Record": "records", "read_record": "records", "write_record": "records"}
+
+__all__ = list(_WHERE)
+
+
+def __getattr__(name):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(f"{__name__}.{_WHERE[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE))

@@ -24,7 +24,6 @@ import dataclasses
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ...errors import ConvergenceError, InputError
 from ...friction import Carriage, FrictionModel, Sine, simulate
@@ -213,6 +212,8 @@ def resonance_time_domain(model: FrictionModel, force_amplitude_n: float, freq_b
     if not (s_lo > 0 > s_hi):
         raise ConvergenceError(f"the in-phase stiffness does not change sign between {lo} and {hi} Hz "
                                f"({s_lo:.3g} and {s_hi:.3g} N/m); widen freq_bracket_hz")
+    from scipy.optimize import brentq
+
     f = brentq(slope, lo, hi, xtol=1e-3)
     lp = hysteresis_test(model, force_amplitude_n, f, carriage=carriage, cycles=cycles,
                          steps_per_cycle=steps_per_cycle)

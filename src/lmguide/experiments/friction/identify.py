@@ -30,8 +30,6 @@ import dataclasses
 
 import numba
 import numpy as np
-from scipy.optimize import least_squares, nnls
-from scipy.signal import savgol_filter
 
 from ...errors import InputError
 from ...friction import FrictionModel, MaxwellSlip
@@ -47,6 +45,8 @@ def velocity(record: Record) -> np.ndarray:
     h = (t[-1] - t[0]) / (t.size - 1)
     if t.size < 11:
         return np.gradient(x, t)
+    from scipy.signal import savgol_filter
+
     return savgol_filter(x, 11, 3, deriv=1, delta=h)
 
 
@@ -56,6 +56,8 @@ def acceleration(record: Record) -> np.ndarray:
     h = (t[-1] - t[0]) / (t.size - 1)
     if t.size < 11:
         return np.gradient(np.gradient(x, t), t)
+    from scipy.signal import savgol_filter
+
     return savgol_filter(x, 11, 3, deriv=2, delta=h)
 
 
@@ -183,6 +185,8 @@ def fit_model(model: FrictionModel, records, names=None, bounds=None, *, include
                                                   history=history)
                                     - r.force_n) for w, r in zip(weights, records)])
 
+    from scipy.optimize import least_squares
+
     sol = least_squares(fun, u0, bounds=(lo / scale, hi / scale), x_scale="jac", method="trf",
                         xtol=1e-10, ftol=1e-10, gtol=1e-10, max_nfev=200 * (len(names) + 1))
     fitted = model.from_fit_vector(sol.x * scale, names)
@@ -292,6 +296,8 @@ def fit_maxwell_slip(records, n_elements: int = 24, *, min_break_m: float | None
     As = A[:, cols]
     norms = np.linalg.norm(As, axis=0)
     norms[norms == 0] = 1.0
+    from scipy.optimize import nnls
+
     sol, _ = nnls(As / norms, b, maxiter=50 * As.shape[1])
     sol = sol / norms
     k = sol[:len(keep)]
