@@ -441,6 +441,9 @@ def kernels_for(model) -> Kernels:
                 glb["dynamic_step"] = dyn
             jitted = {}
             for fname in (_SET_VALUED if set_valued else _SMOOTH):
+                if variant == "quick" and fname == "_newton_residual":
+                    glb[fname] = jitted["_residual"]     # the same function when nothing is inlined
+                    continue
                 fn = _copy(globals()[fname], glb, f"{tag}_{variant}")
                 opts = {"inline": "always"} if variant == "fast" and fname in _INLINE else {}
                 jitted[fname] = numba.njit(cache=True, **opts)(fn)
