@@ -12,10 +12,10 @@ displacement range); the wall time of that run (best of 3, compiled code warmed 
 ``Kernels.prefer_fast``) is compared.
 solve_ivp gives its values at those times from its own dense output (``t_eval``), lmguide from its
 cubic Hermite dense output (``SimulationResult.disp_at``). lmguide is tried plainly and with
-Richardson extrapolation (``extrapolate=1`` and ``2``); the fastest that meets the target is
-reported, with its mode (``plain``, ``rich1``, ``rich2``) and coarse step. Two problems: the force switched on
-abruptly at t = 0 (which rings the pre-sliding mode), and switched on smoothly over one period (as
-lmguide's virtual hysteresis tests do). Then the 10-element Maxwell-slip model is timed on a long record
+Richardson extrapolation (``extrapolate=1``, ``2`` and ``3``); the fastest that meets the target is
+reported, with its mode (``plain``, ``rich1``, ``rich2``, ``rich3``) and coarse step. Two problems:
+the force switched on abruptly at t = 0 (which rings the pre-sliding mode), and switched on smoothly
+over one period (as lmguide's virtual hysteresis tests do). Then the 10-element Maxwell-slip model is timed on a long record
 (element-steps per second), driven by a force (implicit solve) and by a prescribed displacement.
 All figures are measured in this run; nothing is hard-coded.
 
@@ -48,6 +48,10 @@ GMS10 = F.GeneralizedMaxwellSlip(MS10.stiffnesses_n_per_m, MS10.slip_forces_n, c
                                  static_force_n=4.5, attraction_n_per_s=1e3)
 CASES = [("dahl", F.Dahl(), 0.8), ("lugre", F.LuGre(), 1.2), ("elastoplastic", F.Elastoplastic(), 1.2),
          ("maxwell-slip (10)", MS10, 3.0), ("gms (10)", GMS10, 3.0)]
+
+
+#: lmguide's modes tried: plain (0) and Richardson extrapolation with 1, 2, 3 levels
+MODES = (0, 1, 2, 3)
 
 
 def best_of(fn, n=3):
@@ -120,7 +124,7 @@ def main(argv=None):
         print(f"\nforce {start}:")
         print(f"{'model':18s} {'target err [m]':>14s} {'mode':>5s} {'lmguide dt':>11s} {'steps/s':>10s} "
               f"{'lmguide s':>10s} {'solve_ivp rtol':>14s} {'solve_ivp s':>11s} {'speed-up':>9s}   "
-              f"(lmguide s: plain / rich1 / rich2)")
+              f"(lmguide s: {' / '.join(('plain', 'rich1', 'rich2', 'rich3')[k] for k in MODES)})")
         for name, model, amp in CASES:
             drive = F.Sine(amp, 2.0, ramp_s=ramp)
             x_ref, _, _ = reference_solution(model, t, carriage=car, force=drive, rtol=1e-11, atol=1e-16)
@@ -128,7 +132,7 @@ def main(argv=None):
             kernels_for(model).prefer_fast()        # the inlined kernels, compiled here (see kernels.py)
             F.simulate(model, 0.01, 1e-4, carriage=car, force=drive)          # compile
             lm = []
-            for k in (0, 1, 2):
+            for k in MODES:
                 dt = 1e-2
                 while True:
                     r = F.simulate(model, t_end, dt, carriage=car, force=drive, extrapolate=k)
@@ -147,7 +151,7 @@ def main(argv=None):
                 rtol /= np.sqrt(10)
             t_ivp, _ = best_of(lambda: reference_solution(model, t, carriage=car, force=drive, rtol=rtol,
                                                           atol=rtol * 1e-5), n=1 if "(10)" in name else 3)
-            mode = ("plain", "rich1", "rich2")[k]
+            mode = ("plain", "rich1", "rich2", "rich3")[k]
             print(f"{name:18s} {target:14.3g} {mode:>5s} {dt:11.3g} {steps / t_lm:10.3g} {t_lm:10.4f} {rtol:14.2g} "
                   f"{t_ivp:11.4f} {t_ivp / t_lm:8.0f}x   ({' / '.join(f'{x[0]:.4f}' for x in lm)})")
     # long record, 10-element Maxwell-slip

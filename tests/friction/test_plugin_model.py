@@ -75,3 +75,22 @@ def test_each_model_has_its_own_kernels_and_a_model_without_a_step_is_refused():
     with pytest.raises(InputError) as e:
         kernels_for(NoStep())
     assert str(e.value).startswith("model") and "step_function" in str(e.value)
+
+
+def test_a_compile_is_announced_on_stderr_once_then_loaded_from_the_cache(tmp_path):
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    src = str(Path(F.__file__).resolve().parents[2])
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"),
+               PYTHONPATH=src + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    code = "import lmguide.friction as F; F.simulate(F.Dahl(), 0.01, 1e-4, force=F.Sine(0.5, 2.0))"
+    first = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    second = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert first.returncode == 0 and second.returncode == 0, first.stderr + second.stderr
+    said = [line for line in first.stderr.splitlines() if "compiling" in line]
+    assert len(said) == 1 and "dahl friction kernel for a driven carriage" in said[0]
+    assert str(tmp_path / "numba") in said[0]
+    assert "compiling" not in second.stderr
