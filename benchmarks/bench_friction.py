@@ -12,11 +12,11 @@ displacement range); the wall time of that run (best of 3, compiled code warmed 
 ``Kernels.prefer_fast``) is compared.
 solve_ivp gives its values at those times from its own dense output (``t_eval``), lmguide from its
 cubic Hermite dense output (``SimulationResult.disp_at``). lmguide is tried plainly and with
-Richardson extrapolation (``extrapolate=1``, ``2`` and ``3``); the fastest that meets the target is
-reported, with its mode (``plain``, ``rich1``, ``rich2``, ``rich3``) and coarse step. Two problems:
+Richardson extrapolation (``extrapolate=1`` and ``2``); the fastest that meets the target is
+reported, with its mode (``plain``, ``rich1``, ``rich2``) and coarse step. Two problems:
 the force switched on abruptly at t = 0 (which rings the pre-sliding mode), and switched on smoothly
-over one period (as lmguide's virtual hysteresis tests do). Then the 10-element Maxwell-slip model is timed on a long record
-(element-steps per second), driven by a force (implicit solve) and by a prescribed displacement.
+over one period (as lmguide's virtual hysteresis tests do). Then the 10-element Maxwell-slip model is
+timed on a long record (element-steps per second), driven by a force (implicit solve) and by a prescribed displacement.
 All figures are measured in this run; nothing is hard-coded.
 
     python benchmarks/bench_friction.py --cold-start
@@ -50,8 +50,9 @@ CASES = [("dahl", F.Dahl(), 0.8), ("lugre", F.LuGre(), 1.2), ("elastoplastic", F
          ("maxwell-slip (10)", MS10, 3.0), ("gms (10)", GMS10, 3.0)]
 
 
-#: lmguide's modes tried: plain (0) and Richardson extrapolation with 1, 2, 3 levels
-MODES = (0, 1, 2, 3)
+#: lmguide's modes tried: plain (0) and Richardson extrapolation with 1 and 2 levels (3 levels was
+#: tried: slower than 1 or 2 for every model with the abrupt start, measured)
+MODES = (0, 1, 2)
 
 
 def best_of(fn, n=3):

@@ -5,7 +5,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import sys
-from enum import Enum
 from pathlib import Path
 from typing import List, Optional
 
@@ -26,16 +25,8 @@ out = Console(highlight=False, width=None if sys.stdout.isatty() else 120)
 err = Console(stderr=True, highlight=False)
 
 
-class ModelName(str, Enum):
-    static = "static"
-    dahl = "dahl"
-    lugre = "lugre"
-    elastoplastic = "elastoplastic"
-    maxwell_slip = "maxwell-slip"
-    gms = "gms"
-
-
-MODEL_HELP = ("Friction model. Defaults: static/dahl/lugre/elastoplastic with Canudas de Wit et al. 1995 "
+MODEL_HELP = ("Friction model: static, dahl, lugre, elastoplastic, maxwell-slip, gms, or one a plugin registered "
+              "(FRICTION_MODELS). Defaults: static/dahl/lugre/elastoplastic with Canudas de Wit et al. 1995 "
               "Table I values; maxwell-slip and gms with the 200-element SYNTHETIC reference contact.")
 PARAM_HELP = ("Model parameter NAME=VALUE (repeatable), VALUE a number in SI or a quantity with a unit, "
               "e.g. bristle_stiffness_n_per_m='0.5 N/um'.")
@@ -164,7 +155,7 @@ def _progress(total: int, label: str):
 
 @app.command()
 def simulate(
-    model: ModelName = typer.Option(ModelName.lugre, "--model", "-m", help=MODEL_HELP),
+    model: str = typer.Option("lugre", "--model", "-m", help=MODEL_HELP),
     param: Optional[List[str]] = typer.Option(None, "--param", "-p", help=PARAM_HELP),
     force_amplitude: str = typer.Option("0.5", "--force-amplitude", help="Force amplitude F0 [N] of F0 sin(2 pi f t)."),
     freq: float = typer.Option(0.5, "--freq", help="Excitation frequency f [Hz]."),
@@ -191,7 +182,7 @@ def simulate(
     from .. import friction as F
     from ..experiments.friction.loops import loop_metrics
 
-    fm = build_model(model.value, param)
+    fm = build_model(model, param)
     car = F.Carriage(_quantity(mass, "mass", "--mass"), _quantity(drive_stiffness, "stiffness", "--drive-stiffness"),
                      _quantity(drive_damping, "damping", "--drive-damping"))
     if freq <= 0:
@@ -231,7 +222,7 @@ def simulate(
     if json_out:
         d = res.to_dict()
         d["model_parameters"] = fm.to_dict()
-        d["contact_note"] = _contact_note(model.value)
+        d["contact_note"] = _contact_note(model)
         d["loop_metrics"] = met.to_dict() if met else None
         _print_json(d)
         return
@@ -243,15 +234,15 @@ def simulate(
     if met:
         out.print(f"last cycle: mean slope {met.mean_slope_n_per_m * 1e-6:.4g} N/um, loop area "
                   f"{met.loop_area_j:.4g} J, drift {met.drift_per_cycle_m:.3g} m/cycle, rolled: {met.rolled}")
-    if _contact_note(model.value):
-        out.print(f"note: {_contact_note(model.value)}")
+    if _contact_note(model):
+        out.print(f"note: {_contact_note(model)}")
     if plot:
         out.print(f"figure: {plot}")
 
 
 @app.command()
 def sweep(
-    model: ModelName = typer.Option(ModelName.maxwell_slip, "--model", "-m", help=MODEL_HELP),
+    model: str = typer.Option("maxwell-slip", "--model", "-m", help=MODEL_HELP),
     param: Optional[List[str]] = typer.Option(None, "--param", "-p", help=PARAM_HELP),
     kind: str = typer.Option("force", "--kind", help="'force' (Fig. 9: force levels at --freq) or 'frequency' "
                                                      "(Fig. 10: frequencies at --force-level)."),
@@ -269,7 +260,7 @@ def sweep(
     from .. import friction as F
     from ..experiments.friction.hysteresis import force_sweep, frequency_sweep
 
-    fm = build_model(model.value, param)
+    fm = build_model(model, param)
     car = F.Carriage(_quantity(mass, "mass", "--mass"))
     if kind not in ("force", "frequency"):
         raise unknown_name("sweep kind", kind, ["force", "frequency"], "--kind")
@@ -293,7 +284,7 @@ def sweep(
         out_dir.mkdir(parents=True, exist_ok=True)
         save_figure(sw.plot(), out_dir / f"sweep_{kind}.png")
     if json_out:
-        _print_json({"model_parameters": fm.to_dict(), "contact_note": _contact_note(model.value),
+        _print_json({"model_parameters": fm.to_dict(), "contact_note": _contact_note(model),
                      "mass_kg": car.mass_kg, **sw.to_dict()})
         return
     tab = Table(title=f"{kind} sweep, {fm.name} (simulated), m = {car.mass_kg:g} kg")
@@ -310,8 +301,8 @@ def sweep(
     _warn_gross_sliding(fm, [lp.force_amplitude_n for lp in sw.loops])
     err_um = max(lp.disp_error_estimate_m for lp in sw.loops) * 1e6
     out.print(f"estimated integration error (runs at dt vs dt/2): at most {err_um:.3g} um")
-    if _contact_note(model.value):
-        out.print(f"note: {_contact_note(model.value)}")
+    if _contact_note(model):
+        out.print(f"note: {_contact_note(model)}")
     if out_dir:
         out.print(f"figure: {out_dir / f'sweep_{kind}.png'}")
 
@@ -320,7 +311,7 @@ def sweep(
 def fit(
     data: Optional[List[Path]] = typer.Argument(None, help="Record CSV files (columns time, force, displacement "
                                                            "with units, e.g. 'time_s,force_n,disp_m')."),
-    model: ModelName = typer.Option(ModelName.maxwell_slip, "--model", "-m",
+    model: str = typer.Option("maxwell-slip", "--model", "-m",
                                     help="Model to fit: maxwell-slip by NNLS, any other by bounded least squares."),
     names: Optional[str] = typer.Option(None, "--fit", help="Comma-separated parameters to fit (default: the "
                                                              "model's fit_names)."),
@@ -387,10 +378,10 @@ def fit(
         if plot:
             out.print(f"figure: {plot}")
         return
-    if model.value == "maxwell-slip":
+    if model == "maxwell-slip":
         fr = fit_maxwell_slip(recs, elements, history=history)
     else:
-        start = build_model(model.value, param)
+        start = build_model(model, param)
         fr = fit_model(start, recs, tuple(s.strip() for s in names.split(",")) if names else None,
                        history=history)
     if plot:
@@ -424,7 +415,7 @@ def fit(
 
 @app.command("first-mode")
 def first_mode(
-    model: ModelName = typer.Option(ModelName.maxwell_slip, "--model", "-m", help=MODEL_HELP),
+    model: str = typer.Option("maxwell-slip", "--model", "-m", help=MODEL_HELP),
     param: Optional[List[str]] = typer.Option(None, "--param", "-p", help=PARAM_HELP),
     forces: str = typer.Option("0.1,0.2,0.5,1,2,3,4,4.5", "--forces", help="Force amplitudes [N]."),
     mass: str = typer.Option("2.5", "--mass", help="Carriage mass m [kg] (paper: 2.50 kg)."),
@@ -439,14 +430,14 @@ def first_mode(
     from .. import friction as F
     from ..experiments.friction.first_mode import check_resonance, first_mode_vs_force
 
-    fm = build_model(model.value, param)
+    fm = build_model(model, param)
     car = F.Carriage(_quantity(mass, "mass", "--mass"))
     levels = _list(forces, "force", "--forces")
     plot = _out_path(plot, force, "--plot")
     prog, cb = _progress(2 * len(levels), "first mode")
     with prog:
         # the defaults are the paper's carriage and fitted contact: only then is the curve the paper's case
-        paper = not param and model == ModelName.maxwell_slip and car.mass_kg == F.Carriage().mass_kg
+        paper = not param and model == "maxwell-slip" and car.mass_kg == F.Carriage().mass_kg
         curve = first_mode_vs_force(fm, levels, carriage=car, progress=cb, case_name="yi2007" if paper else "")
     checks = None
     if check:
@@ -457,7 +448,7 @@ def first_mode(
 
         save_figure(curve.plot(), plot)
     if json_out:
-        _print_json({"model_parameters": fm.to_dict(), "contact_note": _contact_note(model.value),
+        _print_json({"model_parameters": fm.to_dict(), "contact_note": _contact_note(model),
                      **curve.to_dict(), "time_domain_check": checks})
         return
     tab = Table(title=f"first mode vs force, {fm.name}, m = {car.mass_kg:g} kg "
@@ -481,7 +472,7 @@ def first_mode(
                        "-" if td is None else f"{c['df_freq_at_that_amplitude_hz']:.4g}")
         out.print(ct)
     out.print(f"note: {curve.note}")
-    if _contact_note(model.value):
-        out.print(f"note: {_contact_note(model.value)}")
+    if _contact_note(model):
+        out.print(f"note: {_contact_note(model)}")
     if plot:
         out.print(f"figure: {plot}")
