@@ -20,17 +20,21 @@ and for the static model's break-away; in gross sliding with Stribeck friction G
 irregularly, about first order (measured before that change, not re-measured since).
 Richardson extrapolation of these runs is in :mod:`lmguide.friction.simulate`.
 
-One kernel per model. The functions below are templates written against the global name
-``friction_step`` (and, for set-valued friction, ``dynamic_step``); :func:`kernels_for` compiles a
-copy of them whose globals bind those names to the model's ``step_function`` (and
-``dynamic_step``), so a call compiles (or loads from numba's on-disk cache) only what its model
+One kernel per model. The functions below are templates written against the global names
+``friction_step`` and ``inline_step`` (and, for set-valued friction, ``dynamic_step``);
+:func:`kernels_for` compiles a copy of them whose globals bind those names to the model's
+``step_function`` (``inline_step``: the same, or its inlined copy) and ``dynamic_step``, so a call compiles (or loads from numba's on-disk cache) only what its model
 uses, and a model registered by a plugin runs with the integrator unchanged by bringing its own
 compiled step function (:mod:`lmguide.friction.base`). Each copy is cached by numba under a name
 that carries the model's name and a hash of the source of its step function and of every compiled
-function that one calls, so that editing a model recompiles its kernel. The model's step is
-inlined into the kernel (its functions are ``inline="always"``) and so are the Newton residual
-and the reversal split: a call with array arguments costs reference counting, a large part of a
-step's time.
+function that one calls, so that editing a model recompiles its kernel.
+
+Two variants of each copy, with the same floating-point operations and so the same results bit for
+bit (:class:`_Kernel`): ``quick``, where the step is called (a few seconds to compile: what a short
+first run pays), and ``fast``, where the step, the reversal split and the Newton residual are
+inlined by numba (a call with array arguments costs reference counting, measured at 20-45 % of a
+step's time; about 2-3 times the compile time). ``fast`` runs wherever it is compiled or cached,
+for long calls, and after :meth:`Kernels.prefer_fast`.
 """
 
 from __future__ import annotations
@@ -309,7 +313,8 @@ def _copy(fn, glb: dict, tag: str):
 
 
 #: Steps of one call from which the inlined variant is compiled even when it is not cached: it saves
-#: about 0.3 us a step (measured, 10-element GMS and LuGre) and costs about 6-9 s more to compile.
+#: 0.1-0.35 us a step and costs 6-9 s more CPU to compile (measured for LuGre and 10-element GMS,
+#: shared 2-core machine).
 FAST_MIN_STEPS = 20_000_000
 
 
