@@ -127,3 +127,18 @@ def test_unknown_history_lists_the_choices():
 
     with pytest.raises(UnknownNameError, match="allowed: repeat, virgin"):
         fit_maxwell_slip(S.load_records(0.5)[:1], 8, history="periodic")
+
+
+@pytest.mark.parametrize("deriv", [1, 2])
+@pytest.mark.parametrize("n", [11, 12, 400])
+def test_savgol_derivative_is_scipys_savgol_filter(deriv, n):
+    from scipy.signal import savgol_filter
+
+    from lmguide.experiments.friction.identify import savgol_derivative
+
+    rng = np.random.default_rng(n + deriv)
+    h = 1e-3
+    t = np.arange(n) * h
+    x = 1e-5 * np.sin(2 * np.pi * 3 * t) + 1e-7 * rng.standard_normal(n)
+    ref = savgol_filter(x, 11, 3, deriv=deriv, delta=h)
+    assert np.allclose(savgol_derivative(x, h, deriv), ref, rtol=1e-9, atol=1e-12 * np.max(np.abs(ref)))

@@ -27,6 +27,7 @@ the friction force for the paper's 2.50 kg.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numba
 import numpy as np
@@ -39,15 +40,35 @@ from .records import Record
 __all__ = ["FitResult", "predict_force", "fit_model", "fit_maxwell_slip", "fit_gms", "velocity", "acceleration"]
 
 
+def savgol_derivative(x: np.ndarray, h: float, deriv: int, window: int = 11, order: int = 3) -> np.ndarray:
+    """Savitzky-Golay derivative of samples ``x`` at spacing ``h``: the ``deriv``-th derivative of the
+    least-squares polynomial of degree ``order`` on each centred ``window``, and, within
+    ``window // 2`` of an end, of the polynomial fitted to the ``window`` samples at that end.
+
+    The same definition as ``scipy.signal.savgol_filter(x, window, order, deriv, delta=h)`` in its
+    default ``mode="interp"`` (checked against it in the tests), written with numpy so that a fit does
+    not pay for importing ``scipy.signal`` (about 1.4 s, measured).
+    """
+    x = np.asarray(x, float)
+    half = window // 2
+    j = np.arange(-half, half + 1, dtype=float)
+    vander = j[:, None] ** np.arange(order + 1)[None, :]            # (window, order + 1)
+    weights = math.factorial(deriv) * np.linalg.pinv(vander)[deriv] / h ** deriv
+    out = np.empty_like(x)
+    out[half:x.size - half] = np.correlate(x, weights, mode="valid")
+    for lo, at in ((0, np.arange(half)), (x.size - window, np.arange(window - half, window))):
+        coef = np.polyder(np.polyfit(np.arange(window), x[lo:lo + window], order), deriv)
+        out[lo + at] = np.polyval(coef, at) / h ** deriv
+    return out
+
+
 def velocity(record: Record) -> np.ndarray:
     """Velocity [m/s] by a Savitzky-Golay derivative (window 11, cubic) of the displacement."""
     t, x = record.t_s, record.disp_m
     h = (t[-1] - t[0]) / (t.size - 1)
     if t.size < 11:
         return np.gradient(x, t)
-    from scipy.signal import savgol_filter
-
-    return savgol_filter(x, 11, 3, deriv=1, delta=h)
+    return savgol_derivative(x, h, 1)
 
 
 def acceleration(record: Record) -> np.ndarray:
@@ -56,9 +77,7 @@ def acceleration(record: Record) -> np.ndarray:
     h = (t[-1] - t[0]) / (t.size - 1)
     if t.size < 11:
         return np.gradient(np.gradient(x, t), t)
-    from scipy.signal import savgol_filter
-
-    return savgol_filter(x, 11, 3, deriv=2, delta=h)
+    return savgol_derivative(x, h, 2)
 
 
 def _uniform(record: Record) -> Record:
