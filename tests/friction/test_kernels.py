@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 
 import lmguide.friction as F
-from lmguide.friction.kernels import friction_step
 
 EXACT = [
     (F.LuGre(), np.array([3e-6])),
@@ -20,12 +19,12 @@ EXACT = [
 def test_step_derivatives_match_finite_differences(model, state, dx, h, v_end):
     p = model.params()
     out = np.empty_like(state)
-    _, dfdx, dfdv = friction_step(model.code, p, state, dx, h, v_end, out)
+    _, dfdx, dfdv = model.step_function(p, state, dx, h, v_end, out)
     e, ev = 1e-6 * abs(dx), 1e-6 * abs(v_end)
-    fd_x = (friction_step(model.code, p, state, dx + e, h, v_end, out)[0]
-            - friction_step(model.code, p, state, dx - e, h, v_end, out)[0]) / (2 * e)
-    fd_v = (friction_step(model.code, p, state, dx, h, v_end + ev, out)[0]
-            - friction_step(model.code, p, state, dx, h, v_end - ev, out)[0]) / (2 * ev)
+    fd_x = (model.step_function(p, state, dx + e, h, v_end, out)[0]
+            - model.step_function(p, state, dx - e, h, v_end, out)[0]) / (2 * e)
+    fd_v = (model.step_function(p, state, dx, h, v_end + ev, out)[0]
+            - model.step_function(p, state, dx, h, v_end - ev, out)[0]) / (2 * ev)
     assert dfdx == pytest.approx(fd_x, rel=1e-5, abs=1e-3)
     assert dfdv == pytest.approx(fd_v, rel=1e-5, abs=1e-6)
 
@@ -35,10 +34,39 @@ def test_exact_updates_do_not_depend_on_how_a_step_is_split():
     for model, state in EXACT[1:]:
         p = model.params()
         one = np.empty_like(state)
-        friction_step(model.code, p, state, 3e-5, 1e-3, 0.0, one)
+        model.step_function(p, state, 3e-5, 1e-3, 0.0, one)
         s = state.copy()
         out = np.empty_like(s)
         for _ in range(1000):
-            friction_step(model.code, p, s, 3e-8, 1e-6, 0.0, out)
+            model.step_function(p, s, 3e-8, 1e-6, 0.0, out)
             s[:] = out
         assert np.allclose(one, s, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("model", [F.LuGre(), F.GeneralizedMaxwellSlip((1e5, 3e4), (0.4, 0.6))],
+                         ids=lambda m: m.name)
+def test_quick_and_inlined_kernels_give_the_same_bits(model):
+    """The two compiled variants of a model's kernels (see lmguide.friction.kernels) differ only in
+    what numba inlines: the same floating-point operations, so the same results bit for bit."""
+    from lmguide.friction.kernels import kernels_for
+
+    k = kernels_for(model)
+    n = 4001
+    h = 2.0 / (n - 1)
+    t = np.arange(n) * h
+    fext = 1.2 * model.breakaway_force_n * np.sin(2 * np.pi * 2.0 * t)
+    outs = {}
+    for variant in ("quick", "fast"):
+        xs, vs, ff = np.empty(n), np.empty(n), np.empty(n)
+        args = (model.params(), model.initial_state().astype(float), h, 1.0, 2e3, 1.0, fext, 1e-5 * t,
+                np.full(n, 1e-5), 0.0, 0.0, model.breakaway_force_n, xs, vs, ff, np.zeros(4), True)
+        used = k.run_dynamic.prepare(*args, variant=variant)
+        k.run_dynamic._variants[used](*args)
+        fk = np.empty(n)
+        kargs = (model.params(), model.initial_state().astype(float), h, 3e-5 * np.sin(7 * t),
+                 21e-5 * np.cos(7 * t), fk)
+        used_k = k.run_kinematic.prepare(*kargs, variant=variant)
+        k.run_kinematic._variants[used_k](*kargs)
+        assert used == used_k == variant
+        outs[variant] = np.concatenate([xs, vs, ff, fk])
+    assert np.array_equal(outs["quick"], outs["fast"])

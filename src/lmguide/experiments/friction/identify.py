@@ -27,18 +27,39 @@ the friction force for the paper's 2.50 kg.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numba
 import numpy as np
-from scipy.optimize import least_squares, nnls
-from scipy.signal import savgol_filter
 
 from ...errors import InputError
 from ...friction import FrictionModel, MaxwellSlip
-from ...friction.kernels import run_kinematic
+from ...friction.kernels import kernels_for
 from .records import Record
 
 __all__ = ["FitResult", "predict_force", "fit_model", "fit_maxwell_slip", "fit_gms", "velocity", "acceleration"]
+
+
+def savgol_derivative(x: np.ndarray, h: float, deriv: int, window: int = 11, order: int = 3) -> np.ndarray:
+    """Savitzky-Golay derivative of samples ``x`` at spacing ``h``: the ``deriv``-th derivative of the
+    least-squares polynomial of degree ``order`` on each centred ``window``, and, within
+    ``window // 2`` of an end, of the polynomial fitted to the ``window`` samples at that end.
+
+    The same definition as ``scipy.signal.savgol_filter(x, window, order, deriv, delta=h)`` in its
+    default ``mode="interp"`` (checked against it in the tests), written with numpy so that a fit does
+    not pay for importing ``scipy.signal`` (about 1.4 s, measured).
+    """
+    x = np.asarray(x, float)
+    half = window // 2
+    j = np.arange(-half, half + 1, dtype=float)
+    vander = j[:, None] ** np.arange(order + 1)[None, :]            # (window, order + 1)
+    weights = math.factorial(deriv) * np.linalg.pinv(vander)[deriv] / h ** deriv
+    out = np.empty_like(x)
+    out[half:x.size - half] = np.correlate(x, weights, mode="valid")
+    for lo, at in ((0, np.arange(half)), (x.size - window, np.arange(window - half, window))):
+        coef = np.polyder(np.polyfit(np.arange(window), x[lo:lo + window], order), deriv)
+        out[lo + at] = np.polyval(coef, at) / h ** deriv
+    return out
 
 
 def velocity(record: Record) -> np.ndarray:
@@ -47,7 +68,7 @@ def velocity(record: Record) -> np.ndarray:
     h = (t[-1] - t[0]) / (t.size - 1)
     if t.size < 11:
         return np.gradient(x, t)
-    return savgol_filter(x, 11, 3, deriv=1, delta=h)
+    return savgol_derivative(x, h, 1)
 
 
 def acceleration(record: Record) -> np.ndarray:
@@ -56,7 +77,7 @@ def acceleration(record: Record) -> np.ndarray:
     h = (t[-1] - t[0]) / (t.size - 1)
     if t.size < 11:
         return np.gradient(np.gradient(x, t), t)
-    return savgol_filter(x, 11, 3, deriv=2, delta=h)
+    return savgol_derivative(x, h, 2)
 
 
 def _uniform(record: Record) -> Record:
@@ -88,15 +109,14 @@ def predict_force(model: FrictionModel, record: Record, *, include_inertia: bool
     v = velocity(r)
     f = np.empty_like(r.t_s)
     state = model.initial_state().astype(float)
+    run, p = kernels_for(model).run_kinematic, model.params()
     if history == "repeat":
         # virgin at the centre of the record's range, moved to its start, then along it once
         centre = 0.5 * (r.disp_m.max() + r.disp_m.min())
-        run_kinematic(model.code, model.params(), state, h, np.array([centre, r.disp_m[0]]), np.zeros(2),
-                      np.empty(2))
-        run_kinematic(model.code, model.params(), state, h, r.disp_m.copy(), v, f)
-        run_kinematic(model.code, model.params(), state, h, np.array([r.disp_m[-1], r.disp_m[0]]), v[[-1, 0]],
-                      np.empty(2))
-    run_kinematic(model.code, model.params(), state, h, r.disp_m.copy(), v, f)
+        run(p, state, h, np.array([centre, r.disp_m[0]]), np.zeros(2), np.empty(2))
+        run(p, state, h, r.disp_m.copy(), v, f)
+        run(p, state, h, np.array([r.disp_m[-1], r.disp_m[0]]), v[[-1, 0]], np.empty(2))
+    run(p, state, h, r.disp_m.copy(), v, f)
     if include_inertia:
         f = f + mass_kg * acceleration(r)
     return np.interp(record.t_s, r.t_s, f) if r is not record else f
@@ -183,6 +203,8 @@ def fit_model(model: FrictionModel, records, names=None, bounds=None, *, include
         return np.concatenate([w * (predict_force(m, r, include_inertia=include_inertia, mass_kg=mass_kg,
                                                   history=history)
                                     - r.force_n) for w, r in zip(weights, records)])
+
+    from scipy.optimize import least_squares
 
     sol = least_squares(fun, u0, bounds=(lo / scale, hi / scale), x_scale="jac", method="trf",
                         xtol=1e-10, ftol=1e-10, gtol=1e-10, max_nfev=200 * (len(names) + 1))
@@ -293,6 +315,8 @@ def fit_maxwell_slip(records, n_elements: int = 24, *, min_break_m: float | None
     As = A[:, cols]
     norms = np.linalg.norm(As, axis=0)
     norms[norms == 0] = 1.0
+    from scipy.optimize import nnls
+
     sol, _ = nnls(As / norms, b, maxiter=50 * As.shape[1])
     sol = sol / norms
     k = sol[:len(keep)]
