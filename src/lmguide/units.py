@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import functools
 import math
+import sys
 from numbers import Real
+from pathlib import Path
 
 from .errors import UnitError
 
@@ -39,12 +41,68 @@ DIMENSIONS: dict[str, str] = {
 }
 
 
+#: The small definitions file of the units lmguide's inputs commonly use (see its header).
+COMMON_UNITS_FILE = Path(__file__).with_name("units_common.txt")
+
+
+def _import_pint():
+    """Import pint without letting it import dask.
+
+    pint imports dask at import time when dask is installed (lmguide depends on it for studies),
+    which costs about half a second of every command's start. lmguide never hands dask arrays to
+    pint, so dask is hidden from pint's import; a later ``import dask`` works as usual.
+    """
+    if "pint" in sys.modules or "dask" in sys.modules:
+        import pint
+
+        return pint
+    sys.modules["dask"] = None  # an ImportError for pint's optional dask support
+    try:
+        import pint
+    finally:
+        if sys.modules.get("dask", 0) is None:
+            del sys.modules["dask"]
+    return pint
+
+
+@functools.lru_cache(maxsize=1)
+def _common_registry():
+    """A pint registry of the common units only (``units_common.txt``): it loads in milliseconds."""
+    pint = _import_pint()
+    return pint.UnitRegistry(str(COMMON_UNITS_FILE), autoconvert_offset_to_baseunit=True)
+
+
 @functools.lru_cache(maxsize=1)
 def _registry():
-    import pint
+    """pint's default registry, with its parsed definitions cached in lmguide's cache folder."""
+    pint = _import_pint()
+    from .cache import cache_dir
 
-    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
-    return ureg
+    folder = cache_dir("pint")
+    try:
+        return pint.UnitRegistry(autoconvert_offset_to_baseunit=True, cache_folder=folder)
+    except OSError:  # an unwritable cache folder: parse the definitions every time
+        return pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+
+
+def _quantity(text: str):
+    """``text`` as a pint quantity: from the common units where they cover it, else pint's default
+    registry. A spelling the common file accepts resolves there to the same unit and factor as in
+    the default registry (tested), so the result never depends on which registry read it."""
+    pint = _import_pint()
+    try:
+        q = _common_registry().Quantity(text)
+    except pint.UndefinedUnitError:
+        return _registry().Quantity(text)
+    if not hasattr(q, "unit_items") or not any(_prefixed_pi(name) for name, _ in q.unit_items()):
+        return q
+    return _registry().Quantity(text)
+
+
+def _prefixed_pi(unit_name: str) -> bool:
+    """A prefix on the constant pi ('decipi' from 'dpi'): pint's default registry has other units of
+    those spellings, so the common registry does not read them."""
+    return unit_name != "pi" and unit_name.endswith("pi")
 
 
 def to_si(value, dimension: str, field: str, *, angle_default_unit: str = "rad") -> float:
@@ -79,9 +137,8 @@ def to_si(value, dimension: str, field: str, *, angle_default_unit: str = "rad")
         if dimension == "angle" and angle_default_unit == "deg":
             x = math.radians(x)
     elif isinstance(value, str):
-        ureg = _registry()
         try:
-            q = ureg.Quantity(value.strip())
+            q = _quantity(value.strip())
         except Exception as exc:  # pint raises several types for bad strings
             raise UnitError(
                 f"cannot read {value!r} as a quantity ({type(exc).__name__}: {exc}); "
