@@ -1,9 +1,12 @@
 """Compiled Newton iteration for the block equilibrium (numba): the inner loop over the balls.
 
 The physics is that of :mod:`lmguide.ballset.forces` (same equations, written per ball so the
-whole solve runs without Python overhead); :func:`lmguide.ballset.equilibrium.solve_equilibrium`
-calls it and then evaluates the final state with the vectorised functions of ``forces``, which
-the tests compare against finite differences.
+whole solve runs without Python overhead). :func:`lmguide.ballset.equilibrium.solve_equilibrium`
+runs the same iteration in plain Python (:mod:`lmguide.ballset.newton`), since one block's solve
+takes milliseconds there and compiling this kernel takes seconds. The compiled per-ball loop serves
+the axis statics (:mod:`lmguide.assembly.statics`), which calls it inside its own iteration, and
+this Newton is the reference the plain form is tested against (same displacements). Many designs at
+once: :mod:`lmguide.ballset.batch`.
 """
 
 from __future__ import annotations

@@ -18,9 +18,6 @@ from __future__ import annotations
 
 import math
 
-from scipy.optimize import brentq
-from scipy.special import ellipe, ellipkm1
-
 from .geometry import BallGroove
 from .point_contact import PointContact
 
@@ -29,6 +26,8 @@ __all__ = ["hertz_contact", "hertz_eccentricity"]
 
 def _elliptic(m1: float) -> tuple[float, float]:
     """K(e), E(e) with parameter m = e^2 = 1 - m1."""
+    from scipy.special import ellipe, ellipkm1  # imported where used: a command only pays for its stages
+
     return float(ellipkm1(m1)), float(ellipe(1.0 - m1))
 
 
@@ -40,6 +39,8 @@ def hertz_eccentricity(curvature_ratio: float) -> float:
         # Nearly circular: B/A = 1 + 3 e^2 / 4 + O(e^4) from the series of K and E (the direct
         # equation loses its digits there). Relative error of e^2 below 1e-5.
         return 1.0 - 4.0 * (curvature_ratio - 1.0) / 3.0
+
+    from scipy.optimize import brentq
 
     def residual(log_m1: float) -> float:
         m1 = math.exp(log_m1)

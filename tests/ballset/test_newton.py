@@ -1,0 +1,57 @@
+"""The plain-Python Newton of a single block gives the compiled kernel's equilibrium.
+
+solve_equilibrium runs lmguide.ballset.newton (no compile); lmguide.ballset.kernel is the compiled
+iteration of the same equations. Both are run on the same arrays, taken from solve_equilibrium's
+own call, for preloaded and unpreloaded cases under loads from zero to lift-off of some balls; the
+displacements agree to 1e-12 relative (in practice bit for bit: same operations in the same order).
+"""
+
+import numpy as np
+import pytest
+
+from casefactory import paper_layout_case
+from lmguide.ballset import equilibrium as equilibrium_module
+from lmguide.ballset import kernel, newton
+from lmguide.case import ExternalLoad
+from lmguide.errors import LmguideError
+from lmguide.parameters import get_case
+
+
+def _arrays(case, load, monkeypatch):
+    """The arguments solve_equilibrium hands to its Newton iteration."""
+    seen = []
+
+    def spy(*args):
+        seen.append(args)
+        return newton.newton_equilibrium(*args)
+
+    monkeypatch.setattr(equilibrium_module, "newton_equilibrium", spy)
+    try:
+        equilibrium_module.solve_equilibrium(case, load)
+    except LmguideError:
+        pass  # a load the block cannot take: the iterations up to the refusal are compared too
+    if not seen:
+        pytest.skip("refused before the Newton iteration")
+    return seen[0]
+
+
+CASES = {
+    "yi2007": lambda: get_case("yi2007"),
+    "paper layout, 5 um": lambda: paper_layout_case(),
+    "paper layout, no preload": lambda: paper_layout_case(interference="0 um", beta_deg=30.0),
+}
+LOADS = [ExternalLoad(), ExternalLoad(fz=-200.0), ExternalLoad(fy=150.0, mx=2.0),
+         ExternalLoad(fy=-40.0, fz=80.0, mx=-1.5, my=3.0, mz=-2.0), ExternalLoad(fz=5000.0),
+         ExternalLoad(fz=-3000.0, my=20.0)]
+
+
+@pytest.mark.parametrize("name", list(CASES))
+@pytest.mark.parametrize("load", LOADS, ids=lambda f: f"{f.fy:g},{f.fz:g},{f.mx:g},{f.my:g},{f.mz:g}")
+def test_plain_newton_equals_compiled_kernel(name, load, monkeypatch):
+    args = _arrays(CASES[name](), load, monkeypatch)
+    q_py, it_py, status_py, res_py = newton.newton_equilibrium(*args)
+    q_nb, it_nb, status_nb, res_nb = kernel.newton_equilibrium(*args)
+    assert (it_py, status_py) == (it_nb, status_nb)
+    scale = np.abs(q_nb).max()  # 0 where the nominal position balances the load: then equal exactly
+    np.testing.assert_allclose(q_py, q_nb, rtol=0, atol=1e-12 * scale)
+    assert res_py == pytest.approx(res_nb, rel=1e-9, abs=1e-12 * abs(args[7]))
