@@ -131,3 +131,39 @@ def test_a_row_set_just_inside_the_memory_is_solved(monkeypatch):
     c = _case(balls=1000)  # the case file's largest row
     monkeypatch.setattr("lmguide.budget.memory_limit_bytes", lambda: 1.05 * estimate_equilibrium(c).memory_bytes)
     assert solve_equilibrium(c).balls.position_m.shape == (4000, 3)
+
+
+def _layouts():
+    """Row sets of the tests above and others: held ones, ones held only under some loads, mechanisms."""
+    yield "paper", _case()
+    yield "paper, no preload, 30 deg", _case(beta_deg=30.0, interference="0 um")
+    yield "two rows pushing up", two_row_case()
+    yield "upper rows only", _case(lambda d: d.update(rows=d["rows"][:2]))
+    yield "three rows", _case(lambda d: d.update(rows=d["rows"][:3]))
+    yield "lower rows only", _case(lambda d: d.update(rows=d["rows"][2:]))
+    yield "asymmetric", _case(c1="4 mm", c2="11 mm", zu="-18 mm", zl="-29 mm", beta_deg=40.0)
+
+
+def test_positive_weights_are_a_proof_that_the_programme_confirms():
+    """Where the weights prove the row set held, HiGHS's programme finds no direction off every ball
+    (t <= 1e-9); the weights prove it for the held symmetric guides, so the programme is skipped there."""
+    from lmguide.ballset import ball_set
+    from lmguide.ballset import support
+
+    rng = np.random.default_rng(7)
+    proved = {}
+    for name, c in _layouts():
+        balls = support._row_ends(ball_set(c))
+        L = support._scale(ball_set(c))
+        g = support._opening_matrix(balls, L)
+        loads = [np.zeros(5)] + [rng.normal(size=5) * rng.choice([1e-3, 1.0, 1e3]) for _ in range(12)]
+        loads += [np.array([0.0, -300.0, 0, 0, 0]), np.array([0.0, 300.0, 0, 0, 0])]
+        for f in loads:
+            held = support._held_by_weights(g, f)
+            res = support._off_every_ball(g, f)
+            assert res.status == 0
+            if held:
+                assert -res.fun <= 1e-9, (name, f, -res.fun)
+            proved.setdefault(name, []).append(held)
+    assert all(proved["paper"]) and all(proved["asymmetric"])
+    assert not any(proved["upper rows only"][:1])  # rows that only push up, no load: a mechanism

@@ -14,7 +14,8 @@ the preload and load:
   external load does no work (all rows pushing the block up, with no load pressing it down). Found by
   the linear programme ``max t  s.t.  g_i(q) >= t,  F . q = 0,  |q_j| <= 1`` (scipy's HiGHS): ``t > 0``
   means such a direction exists. (A load that pulls the block off every ball is left to the
-  equilibrium solve, which reports it.)
+  equilibrium solve, which reports it.) Where positive ball weights balance the openings (Gordan's
+  alternative, :func:`_held_by_weights`) no such direction exists, and the programme is not run.
 
 Rotations are scaled by the rms distance ``L`` of the balls from the mass centre so that the five
 coordinates compare (``L rx`` is a length; a moment ``M`` enters as ``M / L``).
@@ -113,22 +114,12 @@ def check_row_set(balls, load_vector) -> None:
             f"in {len(free)} direction(s), {', '.join(direction_text(v).lstrip('+-') for v in free)} "
             f"({'; '.join(DIRECTION_WORDS[n] for n in names)}); add rows or balls that oppose it "
             "(a guide needs rows on both sides and balls spread along x)", names)
-    from scipy.optimize import linprog
-
     f = np.asarray(load_vector, dtype=float)[1:].copy()
     f[2:] /= L
-    # variables (q1..q5, t): maximise t
-    c = np.zeros(6)
-    c[5] = -1.0
-    a_ub = np.hstack([-g, np.ones((balls.n, 1))])  # t - g_i q <= 0
-    b_ub = np.zeros(balls.n)
+    if _held_by_weights(g, f):
+        return
     fn = float(np.linalg.norm(f))
-    # F . q = 0: the load neither presses the block back nor pulls it away (a load that pulls it off
-    # every ball is the equilibrium solve's to report: it says "lifts off every ball")
-    a_eq = np.append(f / fn, 0.0)[None, :] if fn > 0 else None
-    b_eq = np.zeros(1) if fn > 0 else None
-    res = linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=[(-1, 1)] * 5 + [(None, 1)],
-                  method="highs")
+    res = _off_every_ball(g, f)
     if res.status == 0 and -res.fun > 1e-9:
         d = _least_motion(g, f / fn if fn > 0 else None)
         if d is None:
@@ -139,6 +130,54 @@ def check_row_set(balls, load_vector) -> None:
             f"({'; '.join(DIRECTION_WORDS[n] for n in names)}) lifts it off every ball, and the load does "
             "not press it back; the balls only push, so rows must push from opposite sides (or a load must "
             "press the block onto them)", names)
+
+
+def _off_every_ball(g, f):
+    """The linear programme ``max t  s.t.  g_i q >= t,  f . q = 0,  |q_j| <= 1`` (scipy's HiGHS result)."""
+    from scipy.optimize import linprog
+
+    # variables (q1..q5, t): maximise t
+    c = np.zeros(6)
+    c[5] = -1.0
+    a_ub = np.hstack([-g, np.ones((g.shape[0], 1))])  # t - g_i q <= 0
+    b_ub = np.zeros(g.shape[0])
+    fn = float(np.linalg.norm(f))
+    # F . q = 0: the load neither presses the block back nor pulls it away (a load that pulls it off
+    # every ball is the equilibrium solve's to report: it says "lifts off every ball")
+    a_eq = np.append(f / fn, 0.0)[None, :] if fn > 0 else None
+    b_eq = np.zeros(1) if fn > 0 else None
+    return linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=[(-1, 1)] * 5 + [(None, 1)],
+                   method="highs")
+
+
+#: Bound on the linear programme's ``t`` that :func:`_held_by_weights` must prove (the programme's own
+#: threshold for a direction off every ball is 1e-9).
+_HELD_MARGIN = 1e-10
+
+
+def _held_by_weights(g, f) -> bool:
+    """True if weights prove that no direction with ``f . q = 0`` opens every gap, without the programme.
+
+    Gordan's alternative: if ``lambda >= 0`` with ``sum lambda = 1`` makes ``r = P sum lambda_i g_i`` zero
+    (``P`` the projection orthogonal to ``f``), then for every ``q`` with ``f . q = 0`` and ``|q_j| <= 1``,
+    ``min_i g_i q <= sum lambda_i g_i q = r . q <= |r| sqrt(5)``, so the programme's ``t`` cannot exceed
+    ``|r| sqrt(5)``. The weights tried are the equal weights moved by the least correction that zeroes
+    ``r`` (a least-norm solve); rows pushing from opposite sides give all-positive weights at once.
+    False means no proof: the programme decides (a mechanism, or a layout these weights do not cover).
+    """
+    n = g.shape[0]
+    fn = float(np.linalg.norm(f))
+    P = np.eye(5) - np.outer(f, f) / fn**2 if fn > 0 else np.eye(5)
+    gp = g @ P
+    A = np.vstack([gp.T, np.ones((1, n))])
+    b = np.zeros(6)
+    b[5] = 1.0
+    lam0 = np.full(n, 1.0 / n)
+    lam = lam0 - np.linalg.pinv(A) @ (A @ lam0 - b)
+    if not np.all(lam >= 0.0) or abs(lam.sum() - 1.0) > 1e-12:
+        return False
+    r = P @ (g.T @ lam)
+    return bool(np.linalg.norm(r) * np.sqrt(5.0) < _HELD_MARGIN)
 
 
 def _least_motion(g, f_unit):
