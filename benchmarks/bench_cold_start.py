@@ -126,6 +126,7 @@ def main() -> int:
     ap.add_argument("--baseline-ref", help="git ref to run the same commands from, as the baseline")
     ap.add_argument("--fresh-venv", action="store_true", help="run each tree from a new venv (pip install)")
     ap.add_argument("--only", nargs="*", help="names of commands to run (default: all), e.g. 'modal yi2007'")
+    ap.add_argument("--outputs", type=Path, help="folder to write each run's stdout to (for a diff)")
     ap.add_argument("--timeout", type=float, default=300.0, help="seconds before a run is killed")
     opts = ap.parse_args()
     commands = [c for c in COMMANDS if not opts.only or c[0] in opts.only]
@@ -142,6 +143,12 @@ def main() -> int:
             finally:
                 subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(tree)], check=False)
     load_end = _load()
+    if opts.outputs:
+        opts.outputs.mkdir(parents=True, exist_ok=True)
+        for label, res in (("current", current), ("baseline", baseline or {})):
+            for name, runs in res.items():
+                for i, run in enumerate(runs, 1):
+                    (opts.outputs / f"{label}-{name.replace(' ', '_')}-{i}.txt").write_bytes(run[3])
 
     mode = "fresh venv, pip install" if opts.fresh_venv else "from source (PYTHONPATH)"
     print(f"Cold start, {mode}; caches empty before each first run; load average {load_start} at the start, "

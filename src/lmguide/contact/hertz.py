@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 
+from .brent import brentq
 from .geometry import BallGroove
 from .point_contact import PointContact
 
@@ -39,8 +40,6 @@ def hertz_eccentricity(curvature_ratio: float) -> float:
         # Nearly circular: B/A = 1 + 3 e^2 / 4 + O(e^4) from the series of K and E (the direct
         # equation loses its digits there). Relative error of e^2 below 1e-5.
         return 1.0 - 4.0 * (curvature_ratio - 1.0) / 3.0
-
-    from scipy.optimize import brentq
 
     def residual(log_m1: float) -> float:
         m1 = math.exp(log_m1)
