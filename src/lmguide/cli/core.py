@@ -51,6 +51,20 @@ def _pct(v):
     return "-" if v is None else f"{v:+.1f}"
 
 
+def _print_paper_table2() -> None:
+    """The paper's Table 2 (experiment, Theory, FEM I, FEM II), flushed so that it shows before the models run."""
+    from ..studies.table2 import MODES, PAPER_TABLE2
+
+    p = Table(title="Table 2 of the paper (Hz)")
+    for col in ("mode", "experiment", "theory", "FEM I", "FEM II"):
+        p.add_column(escape(col), justify="right" if col != "mode" else "left")
+    for mode in MODES:
+        experiment, theory, fem_rigid, fem_solid = PAPER_TABLE2[mode]
+        p.add_row(mode, _fmt(experiment, 0), *[_fmt(v) for v in (theory, fem_rigid, fem_solid)])
+    console.print(p)
+    console.file.flush()
+
+
 def reproduce(
     case_name: str = typer.Argument("yi2007", help="Shipped parameter set to reproduce (yi2007)."),
     json_out: bool = typer.Option(False, "--json", help="Print the table as JSON on stdout."),
@@ -69,22 +83,22 @@ def reproduce(
         raise unknown_name("parameter set", case_name, CASES, "CASE")
     if plot is not None:
         safe_output_path(plot, force, "--plot")
+    case = get_case(case_name)
+    if not json_out:
+        # The paper's table needs no model: it is printed at once, and lmguide's columns follow.
+        _print_paper_table2()
+        err_console.print("lmguide's models follow: closed form, rigid model"
+                          + (" and solid model (FEM II, the longest; --no-solid leaves it out)" if solid else ""))
     with err_console.status("closed form and rigid model", spinner="dots") as status:
         def progress(stage: str) -> None:
             status.update(f"solid model (FEM II): {stage}")
 
-        table = reproduce_table2(get_case(case_name), solid=solid, progress=progress)
+        table = reproduce_table2(case, solid=solid, progress=progress)
     if plot is not None:
         save_figure(table.plot().figure, plot, force)
     if json_out:
         print_json(table.to_dict())
         return
-    p = Table(title="Table 2 of the paper (Hz)")
-    for col in ("mode", "experiment", "theory", "FEM I", "FEM II"):
-        p.add_column(escape(col), justify="right" if col != "mode" else "left")
-    for r in table.rows:
-        p.add_row(r.mode, _fmt(r.experiment_hz, 0), *[_fmt(r.paper_hz[m]) for m in ("theory", "fem_rigid", "fem_solid")])
-    console.print(p)
     t = Table(title=f"lmguide on {case_name} (Hz, and % against the paper's same column)")
     for col in ("mode", "theory", "FEM I (rigid, normal springs)", "FEM II (solid, normal springs)",
                 "FEM I, tangent springs (+ contact angle)"):
