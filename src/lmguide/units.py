@@ -2,7 +2,10 @@
 
 Everything inside lmguide is SI (m, N, kg, Pa, s, rad). A quantity may be given as a plain number
 (read as SI) or as a string with a unit (``"4.7625 mm"``, ``"7 um"``, ``"206 GPa"``,
-``"2.5 kg"``); the parsing is done by `pint <https://pint.readthedocs.io>`_.
+``"2.5 kg"``); the parsing is done by `pint <https://pint.readthedocs.io>`_: the common units by
+a small registry (``units_common.txt``, loaded in milliseconds) that reads them exactly as pint's
+default registry does, every other unit by pint's default registry (about a second to load the first
+time, then read from lmguide's cache folder, :mod:`lmguide.cache`).
 """
 
 from __future__ import annotations
