@@ -3,7 +3,7 @@
 solve_equilibrium runs lmguide.ballset.newton (no compile); lmguide.ballset.kernel is the compiled
 iteration of the same equations. Both are run on the same arrays, taken from solve_equilibrium's
 own call, for preloaded and unpreloaded cases under loads from zero to lift-off of some balls; the
-displacements agree to 1e-12 relative (in practice bit for bit: same operations in the same order).
+displacements agree to 1e-12 relative (bit for bit on this machine: the same operations in the same order).
 """
 
 import numpy as np

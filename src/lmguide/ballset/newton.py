@@ -1,82 +1,96 @@
-"""Newton iteration for the block equilibrium in plain Python: one block, a few dozen balls.
+"""Newton iteration for the block equilibrium with numpy, no compiler: one block, a few dozen balls.
 
-The same equations and the same operations in the same order as the compiled kernel
-(:mod:`lmguide.ballset.kernel`), evaluated with Python floats per ball. One solve takes a few
-milliseconds, far less than compiling the kernel, so a single equilibrium (a command, a modal
-model) never waits for a compiler; the compiled batch solver (:mod:`lmguide.ballset.batch`) serves
-the studies that solve thousands. Tests check that both give the same displacement to 1e-12.
+The same equations and the same floating-point operations as the compiled kernel
+(:mod:`lmguide.ballset.kernel`): every per-ball quantity is computed elementwise (numpy's float64
+arithmetic rounds each operation as the scalar code does), the balls out of contact are left out,
+and the sums over the balls are running sums in ball order (``np.cumsum``, the kernel's ``+=``
+loop). A solve takes about a millisecond and needs no compile, so a single equilibrium (a command,
+a modal model) never waits for a compiler; the compiled batch solver (:mod:`lmguide.ballset.batch`)
+serves the studies that solve thousands at once. Tests check that both give the same displacement.
 """
 
 from __future__ import annotations
-
-import math
 
 import numpy as np
 
 __all__ = ["newton_equilibrium"]
 
+# lever rows over (y, z, rx, ry, rz): gy = [1, 0, -pz, 0, px], gz = [0, 1, py, -px, 0]
+_ONE, _ZERO = 1.0, 0.0
 
-def _evaluate(q, balls, s, C, f_ext, with_k):
-    """Residual (6), energy and (optionally) the 5x5 tangent at block displacement q.
 
-    ``balls`` is a list of (px, py, pz, n0y, n0z, q0) tuples; ``q`` and ``f_ext`` are lists of six."""
-    r0 = r1 = r2 = r3 = r4 = r5 = 0.0
+class _Balls:
+    """The balls' arrays, and the lever rows gy, gz of each (n, 5)."""
+
+    def __init__(self, pos, n0, q0, s):
+        pos = np.asarray(pos, dtype=float)
+        self.px, self.py, self.pz = pos[:, 0].copy(), pos[:, 1].copy(), pos[:, 2].copy()
+        self.n0y, self.n0z = np.asarray(n0, dtype=float)[:, 0].copy(), np.asarray(n0, dtype=float)[:, 1].copy()
+        self.sq0 = s + np.asarray(q0, dtype=float)
+        n = pos.shape[0]
+        one, zero = np.full(n, _ONE), np.full(n, _ZERO)
+        self.gy = np.stack([one, zero, -self.pz, zero, self.px], axis=1)
+        self.gz = np.stack([zero, one, self.py, -self.px, zero], axis=1)
+
+
+def _evaluate(q, b: _Balls, s, C, f_ext):
+    """Residual (6), energy and the 5x5 tangent at block displacement q (as the kernel's ``_evaluate``)."""
+    wy = q[1] - b.pz * q[3] + b.px * q[5]
+    wz = q[2] + b.py * q[3] - b.px * q[4]
+    ay = wy - b.sq0 * b.n0y
+    az = wz - b.sq0 * b.n0z
+    dist = np.sqrt(ay * ay + az * az)
+    ny, nz = -ay / dist, -az / dist
+    approach = dist - s
+    on = ~((ny * b.n0y + nz * b.n0z <= 0.0) | (approach <= 0.0))
+    res = np.zeros(6)
+    K = np.zeros((5, 5))
     energy = 0.0
-    K = [[0.0] * 5 for _ in range(5)] if with_k else None
-    q1, q2, q3, q4, q5 = q[1], q[2], q[3], q[4], q[5]
-    for px, py, pz, n0y, n0z, q0 in balls:
-        wy = q1 - pz * q3 + px * q5
-        wz = q2 + py * q3 - px * q4
-        ay = wy - (s + q0) * n0y
-        az = wz - (s + q0) * n0z
-        dist = math.sqrt(ay * ay + az * az)
-        ny, nz = -ay / dist, -az / dist
-        approach = dist - s
-        if ny * n0y + nz * n0z <= 0.0 or approach <= 0.0:
-            continue
-        root = math.sqrt(approach)
+    if on.any():
+        px, py, pz = b.px[on], b.py[on], b.pz[on]
+        ny, nz, dist, approach = ny[on], nz[on], dist[on], approach[on]
+        root = np.sqrt(approach)
         p = C * approach * root
         k = 1.5 * C * root
-        energy += 0.4 * C * approach * approach * root
+        e = 0.4 * C * approach * approach * root
         fy, fz = p * ny, p * nz
-        # G rows: gy = [0,1,0,-pz,0,px], gz = [0,0,1,py,-px,0]
-        r1 += fy
-        r2 += fz
-        r3 += -pz * fy + py * fz
-        r4 += -px * fz
-        r5 += px * fy
-        if with_k:
-            g = p / dist
-            tyy = k * ny * ny + g * (1.0 - ny * ny)
-            tzz = k * nz * nz + g * (1.0 - nz * nz)
-            tyz = (k - g) * ny * nz
-            gy = (1.0, 0.0, -pz, 0.0, px)  # over (y, z, rx, ry, rz)
-            gz = (0.0, 1.0, py, -px, 0.0)
-            for a in range(5):
-                ta_y = tyy * gy[a] + tyz * gz[a]
-                ta_z = tyz * gy[a] + tzz * gz[a]
-                row = K[a]
-                for b in range(5):
-                    row[b] += ta_y * gy[b] + ta_z * gz[b]
-    res = [r0, r1, r2, r3, r4, r5]
+        g = p / dist
+        tyy = k * ny * ny + g * (1.0 - ny * ny)
+        tzz = k * nz * nz + g * (1.0 - nz * nz)
+        tyz = (k - g) * ny * nz
+        gy, gz = b.gy[on], b.gz[on]
+        ta_y = tyy[:, None] * gy + tyz[:, None] * gz
+        ta_z = tyz[:, None] * gy + tzz[:, None] * gz
+        terms = np.empty((len(p), 31))
+        terms[:, 0] = e
+        terms[:, 1] = fy
+        terms[:, 2] = fz
+        terms[:, 3] = -pz * fy + py * fz
+        terms[:, 4] = -px * fz
+        terms[:, 5] = px * fy
+        terms[:, 6:] = (ta_y[:, :, None] * gy[:, None, :] + ta_z[:, :, None] * gz[:, None, :]).reshape(-1, 25)
+        sums = np.cumsum(terms, axis=0)[-1]  # running sums in ball order, as the kernel's loop
+        energy = float(sums[0])
+        res[1:] = sums[1:6]
+        K = sums[6:].reshape(5, 5).copy()
     for j in range(6):
         res[j] += f_ext[j]
         energy -= f_ext[j] * q[j]
     return res, energy, K
 
 
-def _trace(A):
+def _trace(A) -> float:
     t = 0.0
     for a in range(5):
-        t += A[a][a]
+        t += A[a, a]
     return t
 
 
-def _norm(v):
+def _norm(v) -> float:
     acc = 0.0
     for x in v:
         acc += x * x
-    return math.sqrt(acc)
+    return float(np.sqrt(acc))
 
 
 def newton_equilibrium(pos, n0, q0, s, C, f_ext, K_ref, tol_abs, max_iter, runaway):
@@ -85,44 +99,39 @@ def newton_equilibrium(pos, n0, q0, s, C, f_ext, K_ref, tol_abs, max_iter, runaw
     status: 0 converged, 1 iteration limit, 2 runaway (no ball left to carry the load).
     Arguments as :func:`lmguide.ballset.kernel.newton_equilibrium` (arrays over the balls; ``s`` and
     ``C`` scalars)."""
-    balls = [(float(p[0]), float(p[1]), float(p[2]), float(n[0]), float(n[1]), float(i0))
-             for p, n, i0 in zip(np.asarray(pos).tolist(), np.asarray(n0).tolist(), np.asarray(q0).tolist())]
     s, C = float(s), float(C)
-    f_ext = [float(x) for x in f_ext]
-    K_ref = np.asarray(K_ref, dtype=float).tolist()
-    q = [0.0] * 6
-    res, u0, K = _evaluate(q, balls, s, C, f_ext, True)
+    b = _Balls(pos, n0, q0, s)
+    f_ext = np.asarray(f_ext, dtype=float)
+    K_ref = np.asarray(K_ref, dtype=float)
+    q = np.zeros(6)
+    res, u0, K = _evaluate(q, b, s, C, f_ext)
     trace_ref = _trace(K_ref)
     res_norm = 0.0
     for it in range(1, max_iter + 1):
         r5 = res[1:]
         res_norm = _norm(r5)
         if res_norm <= tol_abs:
-            return np.array(q), it, 0, res_norm
-        A = [row[:] for row in K]
+            return q, it, 0, res_norm
+        A = K.copy()
         if trace_ref > 1e3 * _trace(A):
-            A = [[A[a][b] + 1e-3 * K_ref[a][b] for b in range(5)] for a in range(5)]
+            A += 1e-3 * K_ref
         reg = 1e-12 * max(_trace(A), trace_ref) / 5.0
         for a in range(5):
-            A[a][a] += reg
-        step = _solve(A, r5)
+            A[a, a] += reg
+        step = np.linalg.solve(A, r5)
         slope = 0.0
         for a in range(5):
             slope += r5[a] * step[a]
         slope = -slope
         t = 1.0
         while True:
-            trial = q[:1] + [q[a + 1] + t * step[a] for a in range(5)]
-            res_t, u_t, Kt = _evaluate(trial, balls, s, C, f_ext, True)
+            trial = q.copy()
+            trial[1:] += t * step
+            res_t, u_t, Kt = _evaluate(trial, b, s, C, f_ext)
             if u_t <= u0 + 1e-4 * t * slope or t < 1e-10 or _norm(res_t[1:]) < 0.5 * res_norm:
                 break
             t *= 0.5
         q, res, u0, K = trial, res_t, u_t, Kt
         if max(abs(q[1]), abs(q[2])) > runaway:
-            return np.array(q), it, 2, res_norm
-    return np.array(q), max_iter, 1, res_norm
-
-
-def _solve(A, b):
-    """The 5x5 Newton step, by LAPACK's gesv as in the compiled kernel."""
-    return np.linalg.solve(np.array(A), np.array(b)).tolist()
+            return q, it, 2, res_norm
+    return q, max_iter, 1, res_norm
