@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -69,8 +70,14 @@ def _fresh_env(tmp: Path, tree: Path, venv: Path | None) -> dict:
     return env
 
 
-def _run(argv: list[str], env: dict, cwd: Path, timeout: float) -> tuple[float, float, int, bytes]:
-    """(seconds to the first stdout byte, seconds to exit, exit status, stdout) of one process."""
+def _cpu_children() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def _run(argv: list[str], env: dict, cwd: Path, timeout: float) -> tuple[float, float, int, bytes, float]:
+    """(seconds to the first stdout byte, seconds to exit, exit status, stdout, CPU seconds) of one process."""
+    cpu0 = _cpu_children()
     t0 = time.perf_counter()
     proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
     first = proc.stdout.read(1)
@@ -83,7 +90,7 @@ def _run(argv: list[str], env: dict, cwd: Path, timeout: float) -> tuple[float, 
     t_end = time.perf_counter() - t0
     if not first:
         t_first = t_end
-    return t_first, t_end, proc.returncode, first + rest
+    return t_first, t_end, proc.returncode, first + rest, _cpu_children() - cpu0
 
 
 def _make_venv(tree: Path, where: Path) -> Path:
@@ -110,8 +117,9 @@ def _measure(label: str, tree: Path, commands, fresh_venv: bool, timeout: float)
                 runs.append(_run(argv, env, tree if not fresh_venv else tmp, timeout))
             results[name] = runs
             first, second = runs
-            print(f"  [{label}] {name:22s} first run {first[1]:6.1f} s (output at {first[0]:5.1f} s), "
-                  f"second {second[1]:6.1f} s, exit {first[2]}/{second[2]}", file=sys.stderr, flush=True)
+            print(f"  [{label}] {name:22s} first run {first[1]:6.1f} s (output at {first[0]:5.1f} s, "
+                  f"CPU {first[4]:5.1f} s), second {second[1]:6.1f} s (CPU {second[4]:5.1f} s), "
+                  f"exit {first[2]}/{second[2]}", file=sys.stderr, flush=True)
     return results
 
 
@@ -153,23 +161,25 @@ def main() -> int:
     mode = "fresh venv, pip install" if opts.fresh_venv else "from source (PYTHONPATH)"
     print(f"Cold start, {mode}; caches empty before each first run; load average {load_start} at the start, "
           f"{load_end} at the end ({os.cpu_count()} cores). Seconds, wall clock.")
-    head = f"{'command':22s} {'target':>7s} {'timed':>6s} {'1st run':>8s} {'2nd run':>8s} {'status':>7s}"
+    print("timed: 'first' = to the first line on stdout, 'end' = to the end of the process; cpu: CPU seconds "
+          "(user + system) of the first run, less sensitive to other work on the machine than the wall clock.")
+    head = f"{'command':22s} {'target':>7s} {'timed':>6s} {'1st run':>8s} {'2nd run':>8s} {'cpu':>6s} {'status':>7s}"
     if baseline:
-        head += f" | {'baseline 1st':>12s} {'2nd':>6s} {'1st ratio':>9s} {'stdout':>9s}"
+        head += f" | {'baseline 1st':>12s} {'2nd':>6s} {'cpu':>6s} {'1st ratio':>9s} {'stdout':>9s}"
     print(head)
     print("-" * len(head))
     for name, _, target, what in commands:
-        (f1, e1, rc1, out1), (f2, e2, rc2, _) = current[name]
+        (f1, e1, rc1, out1, c1), (f2, e2, rc2, _, _) = current[name]
         t1, t2 = (f1, f2) if what == "first" else (e1, e2)
         status = "ok" if t1 <= target and rc1 == 0 else ("FAIL" if rc1 != 0 else "slow")
-        line = f"{name:22s} {target:7.1f} {what:>6s} {t1:8.2f} {t2:8.2f} {status:>7s}"
+        line = f"{name:22s} {target:7.1f} {what:>6s} {t1:8.2f} {t2:8.2f} {c1:6.1f} {status:>7s}"
         if what == "first":
             line += f"  (end {e1:.1f} / {e2:.1f})"
         if baseline:
-            (bf1, be1, brc1, bout1), (bf2, be2, _, _) = baseline[name]
+            (bf1, be1, brc1, bout1, bc1), (bf2, be2, _, _, _) = baseline[name]
             b1, b2 = (bf1, bf2) if what == "first" else (be1, be2)
             same = "same" if out1 == bout1 else "differs"
-            line += f" | {b1:12.2f} {b2:6.2f} {b1 / t1:8.1f}x {same:>9s}"
+            line += f" | {b1:12.2f} {b2:6.2f} {bc1:6.1f} {b1 / t1:8.1f}x {same:>9s}"
             if what == "first":
                 line += f"  (baseline end {be1:.1f} / {be2:.1f})"
         print(line)

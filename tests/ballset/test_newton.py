@@ -1,4 +1,4 @@
-"""The plain-Python Newton of a single block gives the compiled kernel's equilibrium.
+"""The numpy Newton of a single block gives the compiled kernel's equilibrium.
 
 solve_equilibrium runs lmguide.ballset.newton (no compile); lmguide.ballset.kernel is the compiled
 iteration of the same equations. Both are run on the same arrays, taken from solve_equilibrium's
@@ -47,7 +47,7 @@ LOADS = [ExternalLoad(), ExternalLoad(fz=-200.0), ExternalLoad(fy=150.0, mx=2.0)
 
 @pytest.mark.parametrize("name", list(CASES))
 @pytest.mark.parametrize("load", LOADS, ids=lambda f: f"{f.fy:g},{f.fz:g},{f.mx:g},{f.my:g},{f.mz:g}")
-def test_plain_newton_equals_compiled_kernel(name, load, monkeypatch):
+def test_numpy_newton_equals_compiled_kernel(name, load, monkeypatch):
     args = _arrays(CASES[name](), load, monkeypatch)
     q_py, it_py, status_py, res_py = newton.newton_equilibrium(*args)
     q_nb, it_nb, status_nb, res_nb = kernel.newton_equilibrium(*args)

@@ -4,7 +4,7 @@ The block has five elastic degrees of freedom (y, z, rx, ry, rz); x is free (the
 The equilibrium minimises the total potential ``U(q) = sum 2/5 C q_i^(5/2) - F . q``, which is
 convex in the block displacement (each approach is a norm of an affine map, minus a constant),
 so Newton's method with a backtracking line search on U converges from the nominal position
-(:mod:`lmguide.ballset.newton`, plain Python: a single solve takes milliseconds and needs no compile).
+(:mod:`lmguide.ballset.newton`, numpy: a single solve takes about a millisecond and needs no compile).
 Balls whose approach becomes negative carry nothing (lift-off); if no ball is left to carry the
 load the block has no equilibrium and the solve says so.
 """

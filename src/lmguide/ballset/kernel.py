@@ -2,10 +2,10 @@
 
 The physics is that of :mod:`lmguide.ballset.forces` (same equations, written per ball so the
 whole solve runs without Python overhead). :func:`lmguide.ballset.equilibrium.solve_equilibrium`
-runs the same iteration in plain Python (:mod:`lmguide.ballset.newton`), since one block's solve
-takes milliseconds there and compiling this kernel takes seconds. The compiled per-ball loop serves
+runs the same iteration with numpy (:mod:`lmguide.ballset.newton`), since one block's solve
+takes about a millisecond there and compiling this kernel takes seconds. The compiled per-ball loop serves
 the axis statics (:mod:`lmguide.assembly.statics`), which calls it inside its own iteration, and
-this Newton is the reference the plain form is tested against (same displacements). Many designs at
+this Newton is the reference the numpy form is tested against (same displacements). Many designs at
 once: :mod:`lmguide.ballset.batch`.
 """
 
