@@ -114,7 +114,9 @@ def _measure(label: str, tree: Path, commands, fresh_venv: bool, timeout: float)
             for attempt in (1, 2):
                 if "{tmp}" in " ".join(args):
                     shutil.rmtree(tmp / "sweep", ignore_errors=True)
-                runs.append(_run(argv, env, tree if not fresh_venv else tmp, timeout))
+                t_first, t_end, rc, out, cpu = _run(argv, env, tree if not fresh_venv else tmp, timeout)
+                # the temporary folder is in paths the command prints: the same output names it alike
+                runs.append((t_first, t_end, rc, out.replace(str(tmp).encode(), b"{tmp}"), cpu))
             results[name] = runs
             first, second = runs
             print(f"  [{label}] {name:22s} first run {first[1]:6.1f} s (output at {first[0]:5.1f} s, "
