@@ -96,7 +96,7 @@ def _run(argv: list[str], env: dict, cwd: Path, timeout: float) -> tuple[float, 
 def _make_venv(tree: Path, where: Path) -> Path:
     subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", str(where)], check=True)
     py = where / "bin" / "python"
-    subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--no-deps", "--no-build-isolation", str(tree)],
+    subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--no-deps", str(tree)],
                    check=True, cwd=where)
     return py
 
