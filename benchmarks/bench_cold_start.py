@@ -13,7 +13,7 @@ table, 3 s for ``equilibrium`` / ``modal``, 6 s for every friction command).
 temporary folder, removed afterwards) in the same run, and says whether each command's stdout is the
 same in both (results unchanged). ``--fresh-venv`` runs each source tree from a new virtual
 environment with ``pip install --no-deps`` of that tree (the dependencies come from this Python's
-site-packages, so nothing is downloaded), as a user's ``pip install .`` would: the numba cache then
+site-packages; pip fetches only its build backend), as a user's ``pip install .`` would: the numba cache then
 lives in that environment's site-packages. Without it the tree runs from source (``PYTHONPATH``).
 
 Timings on a machine shared with other work vary by a factor of two or more; the load average at
