@@ -33,7 +33,7 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-USER_CASE = "docs/examples/size25_table20kg.toml"
+USER_CASE = "{tree}/docs/examples/size25_table20kg.toml"  # the tree's own copy, an absolute path
 
 #: (name, arguments after ``lmguide``, target seconds, what the target times: "first" output or "end").
 COMMANDS = [
@@ -109,14 +109,16 @@ def _measure(label: str, tree: Path, commands, fresh_venv: bool, timeout: float)
         for name, args, target, what in commands:
             tmp = top / name.replace(" ", "_")
             env = _fresh_env(tmp, tree, top / "venv" if fresh_venv else None)
-            argv = [str(python), "-m", "lmguide"] + [a.replace("{tmp}", str(tmp)) for a in args]
+            argv = [str(python), "-m", "lmguide"] + [a.replace("{tmp}", str(tmp)).replace("{tree}", str(tree))
+                                                     for a in args]
             runs = []
             for attempt in (1, 2):
                 if "{tmp}" in " ".join(args):
                     shutil.rmtree(tmp / "sweep", ignore_errors=True)
                 t_first, t_end, rc, out, cpu = _run(argv, env, tree if not fresh_venv else tmp, timeout)
-                # the temporary folder is in paths the command prints: the same output names it alike
-                runs.append((t_first, t_end, rc, out.replace(str(tmp).encode(), b"{tmp}"), cpu))
+                # the temporary folder and the tree are in paths the command prints: the same output names them alike
+                out = out.replace(str(tmp).encode(), b"{tmp}").replace(str(tree).encode(), b"{tree}")
+                runs.append((t_first, t_end, rc, out, cpu))
             results[name] = runs
             first, second = runs
             print(f"  [{label}] {name:22s} first run {first[1]:6.1f} s (output at {first[0]:5.1f} s, "
