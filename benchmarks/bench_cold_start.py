@@ -79,7 +79,8 @@ def _run(argv: list[str], env: dict, cwd: Path, timeout: float) -> tuple[float, 
     """(seconds to the first stdout byte, seconds to exit, exit status, stdout, CPU seconds) of one process."""
     cpu0 = _cpu_children()
     t0 = time.perf_counter()
-    proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+    # unbuffered: the first byte read here must not pull more of stdout into a buffer communicate() skips
+    proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, bufsize=0)
     first = proc.stdout.read(1)
     t_first = time.perf_counter() - t0
     try:
