@@ -18,9 +18,7 @@ from __future__ import annotations
 
 import math
 
-from scipy.optimize import brentq
-from scipy.special import ellipe, ellipkm1
-
+from .brent import brentq
 from .geometry import BallGroove
 from .point_contact import PointContact
 
@@ -29,6 +27,8 @@ __all__ = ["hertz_contact", "hertz_eccentricity"]
 
 def _elliptic(m1: float) -> tuple[float, float]:
     """K(e), E(e) with parameter m = e^2 = 1 - m1."""
+    from scipy.special import ellipe, ellipkm1  # imported where used: a command only pays for its stages
+
     return float(ellipkm1(m1)), float(ellipe(1.0 - m1))
 
 

@@ -1,0 +1,137 @@
+"""Newton iteration for the block equilibrium with numpy, no compiler: one block, a few dozen balls.
+
+The same equations and the same floating-point operations as the compiled kernel
+(:mod:`lmguide.ballset.kernel`): every per-ball quantity is computed elementwise (numpy's float64
+arithmetic rounds each operation as the scalar code does), the balls out of contact are left out,
+and the sums over the balls are running sums in ball order (``np.cumsum``, the kernel's ``+=``
+loop). A solve takes about a millisecond and needs no compile, so a single equilibrium (a command,
+a modal model) never waits for a compiler; the compiled batch solver (:mod:`lmguide.ballset.batch`)
+serves the studies that solve thousands at once. Tests check that both give the same displacement.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["newton_equilibrium"]
+
+# lever rows over (y, z, rx, ry, rz): gy = [1, 0, -pz, 0, px], gz = [0, 1, py, -px, 0]
+_ONE, _ZERO = 1.0, 0.0
+
+
+class _Balls:
+    """The balls' arrays, and the lever rows gy, gz of each (n, 5)."""
+
+    def __init__(self, pos, n0, q0, s):
+        pos = np.asarray(pos, dtype=float)
+        self.px, self.py, self.pz = pos[:, 0].copy(), pos[:, 1].copy(), pos[:, 2].copy()
+        self.n0y, self.n0z = np.asarray(n0, dtype=float)[:, 0].copy(), np.asarray(n0, dtype=float)[:, 1].copy()
+        self.sq0 = s + np.asarray(q0, dtype=float)
+        n = pos.shape[0]
+        one, zero = np.full(n, _ONE), np.full(n, _ZERO)
+        self.gy = np.stack([one, zero, -self.pz, zero, self.px], axis=1)
+        self.gz = np.stack([zero, one, self.py, -self.px, zero], axis=1)
+
+
+def _evaluate(q, b: _Balls, s, C, f_ext):
+    """Residual (6), energy and the 5x5 tangent at block displacement q (as the kernel's ``_evaluate``)."""
+    wy = q[1] - b.pz * q[3] + b.px * q[5]
+    wz = q[2] + b.py * q[3] - b.px * q[4]
+    ay = wy - b.sq0 * b.n0y
+    az = wz - b.sq0 * b.n0z
+    dist = np.sqrt(ay * ay + az * az)
+    ny, nz = -ay / dist, -az / dist
+    approach = dist - s
+    on = ~((ny * b.n0y + nz * b.n0z <= 0.0) | (approach <= 0.0))
+    res = np.zeros(6)
+    K = np.zeros((5, 5))
+    energy = 0.0
+    if on.any():
+        px, py, pz = b.px[on], b.py[on], b.pz[on]
+        ny, nz, dist, approach = ny[on], nz[on], dist[on], approach[on]
+        root = np.sqrt(approach)
+        p = C * approach * root
+        k = 1.5 * C * root
+        e = 0.4 * C * approach * approach * root
+        fy, fz = p * ny, p * nz
+        g = p / dist
+        tyy = k * ny * ny + g * (1.0 - ny * ny)
+        tzz = k * nz * nz + g * (1.0 - nz * nz)
+        tyz = (k - g) * ny * nz
+        gy, gz = b.gy[on], b.gz[on]
+        ta_y = tyy[:, None] * gy + tyz[:, None] * gz
+        ta_z = tyz[:, None] * gy + tzz[:, None] * gz
+        terms = np.empty((len(p), 31))
+        terms[:, 0] = e
+        terms[:, 1] = fy
+        terms[:, 2] = fz
+        terms[:, 3] = -pz * fy + py * fz
+        terms[:, 4] = -px * fz
+        terms[:, 5] = px * fy
+        terms[:, 6:] = (ta_y[:, :, None] * gy[:, None, :] + ta_z[:, :, None] * gz[:, None, :]).reshape(-1, 25)
+        sums = np.cumsum(terms, axis=0)[-1]  # running sums in ball order, as the kernel's loop
+        energy = float(sums[0])
+        res[1:] = sums[1:6]
+        K = sums[6:].reshape(5, 5).copy()
+    for j in range(6):
+        res[j] += f_ext[j]
+        energy -= f_ext[j] * q[j]
+    return res, energy, K
+
+
+def _trace(A) -> float:
+    t = 0.0
+    for a in range(5):
+        t += A[a, a]
+    return t
+
+
+def _norm(v) -> float:
+    acc = 0.0
+    for x in v:
+        acc += x * x
+    return float(np.sqrt(acc))
+
+
+def newton_equilibrium(pos, n0, q0, s, C, f_ext, K_ref, tol_abs, max_iter, runaway):
+    """Newton with energy backtracking. Returns (q, iterations, status, residual norm).
+
+    status: 0 converged, 1 iteration limit, 2 runaway (no ball left to carry the load).
+    Arguments as :func:`lmguide.ballset.kernel.newton_equilibrium` (arrays over the balls; ``s`` and
+    ``C`` scalars)."""
+    s, C = float(s), float(C)
+    b = _Balls(pos, n0, q0, s)
+    f_ext = np.asarray(f_ext, dtype=float)
+    K_ref = np.asarray(K_ref, dtype=float)
+    q = np.zeros(6)
+    res, u0, K = _evaluate(q, b, s, C, f_ext)
+    trace_ref = _trace(K_ref)
+    res_norm = 0.0
+    for it in range(1, max_iter + 1):
+        r5 = res[1:]
+        res_norm = _norm(r5)
+        if res_norm <= tol_abs:
+            return q, it, 0, res_norm
+        A = K.copy()
+        if trace_ref > 1e3 * _trace(A):
+            A += 1e-3 * K_ref
+        reg = 1e-12 * max(_trace(A), trace_ref) / 5.0
+        for a in range(5):
+            A[a, a] += reg
+        step = np.linalg.solve(A, r5)
+        slope = 0.0
+        for a in range(5):
+            slope += r5[a] * step[a]
+        slope = -slope
+        t = 1.0
+        while True:
+            trial = q.copy()
+            trial[1:] += t * step
+            res_t, u_t, Kt = _evaluate(trial, b, s, C, f_ext)
+            if u_t <= u0 + 1e-4 * t * slope or t < 1e-10 or _norm(res_t[1:]) < 0.5 * res_norm:
+                break
+            t *= 0.5
+        q, res, u0, K = trial, res_t, u_t, Kt
+        if max(abs(q[1]), abs(q[2])) > runaway:
+            return q, it, 2, res_norm
+    return q, max_iter, 1, res_norm
