@@ -153,6 +153,26 @@ def _progress(total: int, label: str):
     return prog, (lambda i, n: prog.update(task, completed=i))
 
 
+MASS_HELP = ("Carriage mass m [kg] (default: the --case's body mass, else the yi2007 case's, the paper's "
+             "2.50 kg).")
+CASE_HELP = "Case (TOML or shipped name) whose body mass is the carriage mass."
+
+
+def _carriage_mass(mass: str | None, case: str | None) -> float:
+    """The carriage mass [kg]: ``--mass``, the ``--case``'s body mass, or the yi2007 case's (said on stderr)."""
+    if mass is not None and case is not None:
+        raise InputError(f"got --mass {mass!r} and --case {case!r}; give one of them", "--mass")
+    if mass is not None:
+        return _quantity(mass, "mass", "--mass")
+    from .common import resolve_case
+
+    c = resolve_case(case or "yi2007")
+    if case is None:
+        err.print(f"carriage mass {c.body.mass:g} kg: the yi2007 case's (the paper's); give --mass or --case",
+                  markup=False)
+    return float(c.body.mass)
+
+
 @app.command()
 def simulate(
     model: str = typer.Option("lugre", "--model", "-m", help=MODEL_HELP),
@@ -160,7 +180,8 @@ def simulate(
     force_amplitude: str = typer.Option("0.5", "--force-amplitude", help="Force amplitude F0 [N] of F0 sin(2 pi f t)."),
     freq: float = typer.Option(0.5, "--freq", help="Excitation frequency f [Hz]."),
     cycles: int = typer.Option(4, "--cycles", help="Number of cycles (the first is a smooth start)."),
-    mass: str = typer.Option("2.5", "--mass", help="Carriage mass m [kg] (paper: 2.50 kg)."),
+    mass: Optional[str] = typer.Option(None, "--mass", help=MASS_HELP),
+    case: Optional[str] = typer.Option(None, "--case", help=CASE_HELP),
     drive_velocity: Optional[str] = typer.Option(None, "--drive-velocity",
                                                  help="Pull through the drive spring at this velocity [m/s] "
                                                       "instead of the force (stick-slip test)."),
@@ -183,7 +204,7 @@ def simulate(
     from ..experiments.friction.loops import loop_metrics
 
     fm = build_model(model, param)
-    car = F.Carriage(_quantity(mass, "mass", "--mass"), _quantity(drive_stiffness, "stiffness", "--drive-stiffness"),
+    car = F.Carriage(_carriage_mass(mass, case), _quantity(drive_stiffness, "stiffness", "--drive-stiffness"),
                      _quantity(drive_damping, "damping", "--drive-damping"))
     if freq <= 0:
         raise InputError(f"got {freq!r}; expected > 0 Hz", "--freq")
@@ -250,7 +271,8 @@ def sweep(
     freq: float = typer.Option(0.5, "--freq", help="Frequency of the force sweep [Hz] (paper: under 1 Hz)."),
     freqs: str = typer.Option("0.5,5,20,40,60,100", "--freqs", help="Frequencies [Hz] of the frequency sweep."),
     force_level: str = typer.Option("1.0", "--force-level", help="Force amplitude [N] of the frequency sweep."),
-    mass: str = typer.Option("2.5", "--mass", help="Carriage mass m [kg]."),
+    mass: Optional[str] = typer.Option(None, "--mass", help=MASS_HELP),
+    case: Optional[str] = typer.Option(None, "--case", help=CASE_HELP),
     json_out: bool = typer.Option(False, "--json", help="Print the metrics as JSON on stdout."),
     out_dir: Optional[Path] = typer.Option(None, "--out", help="Folder for the PNG figure (sweep_<kind>.png)."),
     force: bool = typer.Option(False, "--force", help="Overwrite existing figures."),
@@ -261,7 +283,7 @@ def sweep(
     from ..experiments.friction.hysteresis import force_sweep, frequency_sweep
 
     fm = build_model(model, param)
-    car = F.Carriage(_quantity(mass, "mass", "--mass"))
+    car = F.Carriage(_carriage_mass(mass, case))
     if kind not in ("force", "frequency"):
         raise unknown_name("sweep kind", kind, ["force", "frequency"], "--kind")
     if freq <= 0:
@@ -446,7 +468,8 @@ def first_mode(
     model: str = typer.Option("maxwell-slip", "--model", "-m", help=MODEL_HELP),
     param: Optional[List[str]] = typer.Option(None, "--param", "-p", help=PARAM_HELP),
     forces: str = typer.Option("0.1,0.2,0.5,1,2,3,4,4.5", "--forces", help="Force amplitudes [N]."),
-    mass: str = typer.Option("2.5", "--mass", help="Carriage mass m [kg] (paper: 2.50 kg)."),
+    mass: Optional[str] = typer.Option(None, "--mass", help=MASS_HELP),
+    case: Optional[str] = typer.Option(None, "--case", help=CASE_HELP),
     check: bool = typer.Option(False, "--check", help="Check the describing function's resonance against "
                                                       "time-domain simulation at each force level [Hz]."),
     json_out: bool = typer.Option(False, "--json", help="Print the curve as JSON on stdout."),
@@ -459,13 +482,13 @@ def first_mode(
     from ..experiments.friction.first_mode import check_resonance, first_mode_vs_force
 
     fm = build_model(model, param)
-    car = F.Carriage(_quantity(mass, "mass", "--mass"))
+    car = F.Carriage(_carriage_mass(mass, case))
     levels = _list(forces, "force", "--forces")
     plot = _out_path(plot, force, "--plot")
     prog, cb = _progress(2 * len(levels), "first mode")
     with prog:
         # the defaults are the paper's carriage and fitted contact: only then is the curve the paper's case
-        paper = not param and model == "maxwell-slip" and car.mass_kg == F.Carriage().mass_kg
+        paper = not param and model == "maxwell-slip" and mass is None and case is None
         curve = first_mode_vs_force(fm, levels, carriage=car, progress=cb, case_name="yi2007" if paper else "")
     checks = None
     if check:
