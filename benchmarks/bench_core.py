@@ -111,10 +111,29 @@ def main():
     t_root, sols = timed(lambda: [root(residual, np.zeros(5), method="hybr", tol=1e-12) for _ in range(reps_b)], repeat=1)
     ours = solve_equilibrium(case, load, balls=balls).displacement[1:]
     assert np.allclose(sols[0].x, ours, rtol=1e-6, atol=1e-12)
+    # the Newton iteration alone, as solve_equilibrium calls it: numpy (the default, nothing to compile)
+    # and the compiled kernel it equals
+    from lmguide.ballset import kernel, newton
+
+    k_ref = 1.5 * balls.coefficient * np.sqrt(1e-4 * case.ball_diameter)
+    n0 = balls.normal0
+    from lmguide.ballset.forces import tangent_stiffness
+
+    K_ref = tangent_stiffness(G, k_ref * (n0[:, :, None] * n0[:, None, :]))[1:, 1:]
+    args = (np.ascontiguousarray(balls.position_m), np.ascontiguousarray(n0), balls.interference_m,
+            balls.centre_distance_m, balls.coefficient, load.vector, K_ref, 1e-10 * 500.0, 100, 10 * case.ball_diameter)
+    kernel.newton_equilibrium(*args)  # compile (or load from numba's cache)
+    t_np, _ = timed(lambda: [newton.newton_equilibrium(*args) for _ in range(reps)])
+    t_nb, _ = timed(lambda: [kernel.newton_equilibrium(*args) for _ in range(reps)])
     ms, ms_base = t_eq / reps * 1e3, t_root / reps_b * 1e3
-    print(f"equilibrium, 4 rows x 14 balls: {ms:9.4f} ms per solve (Newton, compiled; full result incl. ball table)")
+    ms_np, ms_nb = t_np / reps * 1e3, t_nb / reps * 1e3
+    print(f"equilibrium, 4 rows x 14 balls: {ms:9.4f} ms per solve (solve_equilibrium: Newton, row-set, validity and "
+          "contact-angle checks, ball table)")
+    print(f"  Newton alone, numpy:          {ms_np:9.4f} ms (the default: nothing to compile)")
+    print(f"  Newton alone, compiled:       {ms_nb:9.4f} ms (numba kernel, same operations)")
     print(f"scipy.optimize.root (hybr):     {ms_base:9.4f} ms per solve (baseline, same residual)")
-    print(f"  ratio baseline / lmguide:     {ms_base / ms:9.4g}")
+    print(f"  ratio baseline / numpy Newton:    {ms_base / ms_np:9.4g}")
+    print(f"  ratio baseline / compiled Newton: {ms_base / ms_nb:9.4g}")
 
 
 if __name__ == "__main__":
