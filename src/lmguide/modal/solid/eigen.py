@@ -56,9 +56,78 @@ def _cholmod(A, xyz=None):
 
 
 def _pardiso(A, xyz=None):
+    """MKL PARDISO as a real symmetric positive definite matrix (``mtype = 2``: Cholesky, METIS
+    nested-dissection ordering), factorized once; each solve is PARDISO's phase 33 on that factor.
+
+    pypardiso locates MKL's runtime library (the ``mkl`` wheel) and loads it; the calls are made
+    here because ``pypardiso.factorized`` treats the matrix as unsymmetric (an LU factor of twice
+    the size) and compares the matrix with its stored copy on every solve.
+    """
+    import ctypes
+
     import pypardiso
 
-    return pypardiso.factorized(A.tocsr())
+    lib = pypardiso.PyPardisoSolver()  # loads libmkl_rt
+    U = sp.triu(A, format="csr")  # PARDISO's symmetric types read the upper triangle
+    U.sort_indices()
+    n = U.shape[0]
+    ia = (U.indptr + 1).astype(np.int32)  # one-based
+    ja = (U.indices + 1).astype(np.int32)
+    a = np.ascontiguousarray(U.data, dtype=float)
+    del U
+    pt = np.zeros(64, np.int64)  # PARDISO's internal handle
+    iparm = np.zeros(64, np.int32)  # iparm[0] = 0: PARDISO's defaults for the matrix type
+    perm = np.zeros(n, np.int32)
+    i32 = ctypes.POINTER(ctypes.c_int32)
+    f64 = ctypes.POINTER(ctypes.c_double)
+    one = ctypes.c_int32(1)
+
+    def call(phase, b, x):
+        err = ctypes.c_int32(0)
+        nrhs = 1 if b.ndim == 1 else b.shape[1]
+        lib._mkl_pardiso(pt.ctypes.data_as(ctypes.POINTER(ctypes.c_int64)), ctypes.byref(one), ctypes.byref(one),
+                         ctypes.byref(ctypes.c_int32(2)), ctypes.byref(ctypes.c_int32(phase)),
+                         ctypes.byref(ctypes.c_int32(n)), a.ctypes.data_as(f64), ia.ctypes.data_as(i32),
+                         ja.ctypes.data_as(i32), perm.ctypes.data_as(i32), ctypes.byref(ctypes.c_int32(nrhs)),
+                         iparm.ctypes.data_as(i32), ctypes.byref(ctypes.c_int32(0)), b.ctypes.data_as(f64),
+                         x.ctypes.data_as(f64), ctypes.byref(err))
+        if err.value != 0:
+            raise SolverError(f"MKL PARDISO failed in phase {phase} with error {err.value}"
+                              + (" (the matrix is not positive definite)" if err.value == -4 else ""))
+
+    dummy = np.zeros(1)
+    call(12, dummy, dummy)  # ordering, symbolic and numeric factorization
+
+    def solve(b):
+        b = np.asfortranarray(b, dtype=float)
+        x = np.zeros_like(b)
+        call(33, b, x)
+        return np.ascontiguousarray(x)
+
+    # the factor lives in MKL's memory until phase -1 releases it
+    import weakref
+
+    weakref.finalize(solve, call, -1, dummy, dummy)
+    return solve
+
+
+def _cholespy(A, xyz=None):
+    """CHOLMOD's Cholesky as built into the self-contained cholespy wheel (its lower triangle is read)."""
+    import cholespy
+
+    L = sp.tril(A, format="csc")
+    L.sort_indices()
+    f = cholespy.CholeskySolverD(L.shape[0], L.indptr.astype(np.int32), L.indices.astype(np.int32),
+                                 np.ascontiguousarray(L.data, dtype=float), cholespy.MatrixType.CSC)
+    del L
+
+    def solve(b):
+        b = np.ascontiguousarray(b, dtype=float)
+        x = np.empty_like(b)
+        f.solve(b, x)
+        return x
+
+    return solve
 
 
 def _has(module):
@@ -73,7 +142,8 @@ def _has(module):
 #: another factorization registers itself with ``FACTORIZATIONS.register``).
 FACTORIZATIONS = _REGISTRY
 for _name, _fn, _module, _doc in (("cholmod", _cholmod, "sksparse.cholmod", "CHOLMOD supernodal Cholesky (scikit-sparse)"),
-                                  ("pardiso", _pardiso, "pypardiso", "MKL PARDISO (pypardiso)"),
+                                  ("pardiso", _pardiso, "pypardiso", "MKL PARDISO, symmetric positive definite (pypardiso)"),
+                                  ("cholespy", _cholespy, "cholespy", "CHOLMOD Cholesky (cholespy)"),
                                   ("superlu", _superlu, "scipy.sparse.linalg", "SuperLU, symmetric mode (scipy)")):
     FACTORIZATIONS.register(_name, (_fn, _module, _doc), doc=_doc)
 
