@@ -133,9 +133,15 @@ def assemble(mesh: SolidMesh, element: str = "hex8") -> Assembled:
     def mass(u, v, w):
         return w["rho"] * dot(u, v)
 
+    dofs = skfem.assembly.Dofs(m, e)
+    body = np.asarray(mesh.body)
+    same = _same_shape_groups(m, body)
+    if same is not None:
+        K, M, doflocs = _assemble_by_shape(m, e, intorder, dofs, same, lam, mu, rho, stiffness, mass)
+        node_dofs, dof_xyz = _displacement_nodes(dofs, doflocs)
+        return Assembled(K, M, dof_xyz, node_dofs, mesh.n_nodes, element, np.asarray(dofs.element_dofs))
     # Assembled in chunks of elements: a basis holds every basis function's values and gradients at
     # every quadrature point, which for the whole mesh would be the largest array of the model.
-    dofs = skfem.assembly.Dofs(m, e)
     n_local = dofs.element_dofs.shape[0]
     per_element = n_local * 12 * {3: 8, 5: 27}[intorder] * 8  # bytes of basis data per brick
     chunk = max(256, int(CHUNK_BYTES // per_element))
@@ -156,6 +162,54 @@ def assemble(mesh: SolidMesh, element: str = "hex8") -> Assembled:
         M = Mc if M is None else M + Mc
     node_dofs, dof_xyz = _displacement_nodes(dofs, doflocs)
     return Assembled(K.tocsr(), M.tocsr(), dof_xyz, node_dofs, mesh.n_nodes, element, np.asarray(dofs.element_dofs))
+
+
+#: Bricks whose corners agree to this fraction of the mesh's extent, once translated onto each
+#: other, share one element matrix (a structured mesh has few distinct bricks).
+SHAPE_TOLERANCE = 1e-12
+
+
+def _same_shape_groups(m, body):
+    """``(representatives, group of each element)`` when the bricks come in few distinct shapes
+    (same corner offsets to the first corner, same body), else ``None``."""
+    X = m.p[:, m.t]  # (3, corners, n_elements)
+    rel = (X - X[:, :1, :]).reshape(-1, X.shape[2])
+    scale = SHAPE_TOLERANCE * float(np.ptp(m.p, axis=1).max())
+    key = np.vstack([np.rint(rel / scale).astype(np.int64), body[None, :].astype(np.int64)]).T
+    _, first, group = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    if len(first) > X.shape[2] // 8:
+        return None  # an unstructured mesh: nothing to share
+    return first, group.ravel()
+
+
+def _assemble_by_shape(m, e, intorder, dofs, same, lam, mu, rho, stiffness, mass, chunk: int = 8192):
+    """K and M from one element matrix per distinct brick (scikit-fem's own on a representative),
+    scattered into the global matrices chunk by chunk; the matrices of a translated brick are the same."""
+    import skfem
+
+    first, group = same
+    basis = skfem.CellBasis(m, e, intorder=intorder, elements=first, dofs=dofs)
+    nq = basis.X.shape[1]
+    lam_q, mu_q, rho_q = (np.repeat(a[first, None], nq, axis=1) for a in (lam, mu, rho))
+    Kl = stiffness.coo_data(basis, lam=lam_q, mu=mu_q).tolocal()  # (groups, trial, test)
+    Ml = mass.coo_data(basis, rho=rho_q).tolocal()
+    doflocs = basis.doflocs
+    del basis
+    ed = np.asarray(dofs.element_dofs)  # (local dofs, n_elements)
+    n = dofs.N
+    K = M = None
+    for s0 in range(0, ed.shape[1], chunk):
+        idx = np.arange(s0, min(ed.shape[1], s0 + chunk))
+        edc = ed[:, idx].T.astype(np.int32)  # (c, local)
+        rows = np.broadcast_to(edc[:, None, :], (len(idx),) + Kl.shape[1:]).ravel()  # test-function dof
+        cols = np.broadcast_to(edc[:, :, None], (len(idx),) + Kl.shape[1:]).ravel()  # trial-function dof
+        Kc = sp.csr_matrix((Kl[group[idx]].ravel(), (rows, cols)), shape=(n, n))
+        Mc = sp.csr_matrix((Ml[group[idx]].ravel(), (rows, cols)), shape=(n, n))
+        K = Kc if K is None else K + Kc
+        M = Mc if M is None else M + Mc
+    K.eliminate_zeros()
+    M.eliminate_zeros()
+    return K.tocsr(), M.tocsr(), doflocs
 
 
 def _displacement_nodes(dofs, doflocs):
