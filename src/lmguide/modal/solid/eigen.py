@@ -55,28 +55,48 @@ def _cholmod(A, xyz=None):
     return cholesky(A.tocsc())
 
 
-def _pardiso(A, xyz=None):
-    """MKL PARDISO as a real symmetric positive definite matrix (``mtype = 2``: Cholesky, METIS
-    nested-dissection ordering), factorized once; each solve is PARDISO's phase 33 on that factor.
+def upper_triangle(A) -> sp.csr_matrix:
+    """The upper triangle (diagonal included) of a sparse matrix, CSR with sorted int32 indices."""
+    A = sp.csr_matrix(A)
+    A.sort_indices()
+    rows = np.repeat(np.arange(A.shape[0], dtype=np.int32), np.diff(A.indptr))
+    keep = A.indices >= rows
+    indptr = np.zeros(A.shape[0] + 1, np.int64)
+    np.cumsum(np.bincount(rows[keep], minlength=A.shape[0]), out=indptr[1:])
+    del rows
+    U = sp.csr_matrix((A.data[keep], A.indices[keep].astype(np.int32), indptr.astype(np.int32)), shape=A.shape)
+    U.has_sorted_indices = True
+    return U
 
-    pypardiso locates MKL's runtime library (the ``mkl`` wheel) and loads it; the calls are made
-    here because ``pypardiso.factorized`` treats the matrix as unsymmetric (an LU factor of twice
-    the size) and compares the matrix with its stored copy on every solve.
+
+def _pardiso(A, xyz=None):
+    """MKL PARDISO for a real symmetric positive definite matrix (``mtype = 2``: Cholesky, METIS
+    nested-dissection ordering, no iterative refinement: the Cholesky factor is backward stable),
+    factorized once; each solve is PARDISO's phase 33 on that factor.
+
+    pypardiso finds MKL's runtime library (the ``mkl`` wheel) and loads it; the calls are made here
+    because ``pypardiso.factorized`` treats the matrix as unsymmetric (an LU factor of twice the
+    size) and compares the matrix with a stored copy on every solve.
     """
     import ctypes
+    import weakref
 
     import pypardiso
 
     lib = pypardiso.PyPardisoSolver()  # loads libmkl_rt
-    U = sp.triu(A, format="csr")  # PARDISO's symmetric types read the upper triangle
-    U.sort_indices()
+    U = A if getattr(A, "_upper_triangle", False) else upper_triangle(A)  # the symmetric types read it
     n = U.shape[0]
-    ia = (U.indptr + 1).astype(np.int32)  # one-based
-    ja = (U.indices + 1).astype(np.int32)
+    ia, ja = U.indptr.astype(np.int32, copy=False), U.indices.astype(np.int32, copy=False)
     a = np.ascontiguousarray(U.data, dtype=float)
     del U
-    pt = np.zeros(64, np.int64)  # PARDISO's internal handle
-    iparm = np.zeros(64, np.int32)  # iparm[0] = 0: PARDISO's defaults for the matrix type
+    pt = np.zeros(64, np.int64)  # PARDISO's handle of its internal data
+    iparm = np.zeros(64, np.int32)
+    iparm[0] = 1    # the values below, not PARDISO's defaults
+    iparm[1] = 2    # fill-reducing ordering: METIS nested dissection
+    iparm[7] = 0    # no iterative refinement
+    iparm[9] = 13   # pivot perturbation 1e-13 (unused for a positive definite matrix)
+    iparm[17] = -1  # report the factor's non-zeros
+    iparm[34] = 1   # zero-based indices (scipy's own arrays)
     perm = np.zeros(n, np.int32)
     i32 = ctypes.POINTER(ctypes.c_int32)
     f64 = ctypes.POINTER(ctypes.c_double)
@@ -104,10 +124,7 @@ def _pardiso(A, xyz=None):
         call(33, b, x)
         return np.ascontiguousarray(x)
 
-    # the factor lives in MKL's memory until phase -1 releases it
-    import weakref
-
-    weakref.finalize(solve, call, -1, dummy, dummy)
+    weakref.finalize(solve, call, -1, dummy, dummy)  # phase -1 frees the factor, held in MKL's memory
     return solve
 
 
@@ -198,8 +215,13 @@ def lowest_modes(K, M, n_modes: int, *, shift_hz: float = 1.0, factorization: st
     if not (shift_hz > 0 and math.isfinite(shift_hz)):
         raise InputError(f"got {shift_hz!r}; expected a positive frequency in Hz", "solid.shift_hz")
     sigma = -(2 * math.pi * shift_hz) ** 2
-    A = (K - sigma * M).tocsc()
-    solve, name = factorize(A, factorization, xyz)
+    name = _choose(factorization)
+    if name == "pardiso":  # only the upper triangle is read: half the memory of K - sigma M
+        A = upper_triangle(K) + (-sigma) * upper_triangle(M)
+        A._upper_triangle = True
+    else:
+        A = (K - sigma * M).tocsc()
+    solve, name = factorize(A, name, xyz)
     del A  # the factor is all that is needed from here on
     op = spla.LinearOperator((n, n), matvec=lambda x: solve(np.asarray(x, float)), dtype=float)
     # In shift-invert mode ARPACK applies only (K - sigma M)^-1 and M; K itself is not multiplied.
