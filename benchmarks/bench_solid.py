@@ -4,8 +4,11 @@ Both solvers run as child processes of this script, one after the other, on the 
 yi2007 case's LM block and payload in 8-node bricks on its 56 ball springs (default mesh 3 mm,
 about 121,000 dof). For each the script measures the wall-clock time of the whole child process
 (reading input, assembly, factorization, Lanczos, output) and its peak resident memory
-(``ru_maxrss`` from ``wait4``), then prints the ratio lmguide / CalculiX and the largest relative
-frequency difference over the elastic modes.
+(``ru_maxrss`` from ``wait4``) and its processor time (user + system, also from ``wait4``; on a
+machine shared with other work the wall time grows with the load, the processor time much less), then
+prints the ratios lmguide / CalculiX and the largest relative frequency difference over the elastic
+modes. ``--factorization`` may name several factorizations, comma separated: each runs as its own
+child against the one CalculiX run, so that the default can be chosen by measurement.
 
 lmguide's child builds the model from the case (meshing, scikit-fem assembly, couplings) and solves
 it; CalculiX's child reads the deck lmguide wrote beforehand (writing it is not timed) with the
@@ -15,6 +18,7 @@ Run::
 
     python benchmarks/bench_solid.py                      # 3 mm mesh, 10 modes, default factorization
     python benchmarks/bench_solid.py --mesh-size 4 --factorization superlu --threads 2
+    python benchmarks/bench_solid.py --factorization pardiso,superlu,cholmod --threads 1
 
 The machine's load average is printed with the figures: other work on the machine slows both.
 """
@@ -49,11 +53,12 @@ def child_lmguide(mesh_size_mm: float, n_modes: int, factorization: str) -> None
     f, _, info = lowest_modes(model.K, model.M, n_modes, factorization=factorization, xyz=model.dof_xyz)
     t3 = time.perf_counter()
     print(json.dumps({"freq_hz": f.tolist(), "n_dof": int(model.K.shape[0]), "solver": info["solver"],
+                      "factorization": info["factorization"],
                       "import_s": t_import, "build_s": t2 - t1, "solve_s": t3 - t2}))
 
 
 def _run_measured(cmd, cwd=None, env=None):
-    """Run ``cmd``, reaping it with os.wait4 to read its own peak RSS; (wall s, peak MiB, stdout)."""
+    """Run ``cmd``, reaping it with os.wait4 to read its own peak RSS; (wall s, peak MiB, stdout, cpu s)."""
     t0 = time.perf_counter()
     with tempfile.TemporaryFile("w+") as fo, tempfile.TemporaryFile("w+") as fe:
         proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=fo, stderr=fe, text=True)
@@ -65,14 +70,14 @@ def _run_measured(cmd, cwd=None, env=None):
         out, err = fo.read(), fe.read()
     if proc.returncode != 0:
         raise SystemExit(f"{cmd[0]} failed (exit {proc.returncode}):\n{(out + err)[-2000:]}")
-    return wall, usage.ru_maxrss / 1024.0, out
+    return wall, usage.ru_maxrss / 1024.0, out, usage.ru_utime + usage.ru_stime
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--mesh-size", type=float, default=3.0, help="element size [mm] (default 3: ~121k dof)")
     ap.add_argument("--n-modes", type=int, default=10, help="modes computed by both (default 10)")
-    ap.add_argument("--factorization", default="auto", help="lmguide's factorization: auto, superlu, cholmod")
+    ap.add_argument("--factorization", default="auto", help="lmguide's factorization(s), comma separated: auto, pardiso, superlu, cholmod")
     ap.add_argument("--threads", type=int, default=os.cpu_count() or 1, help="threads for both (default: all)")
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
@@ -88,7 +93,7 @@ def main(argv=None) -> int:
     if ccx is None:
         print("CalculiX 'ccx' is not installed (apt-get install calculix-ccx); nothing to compare with")
         return 1
-    env = dict(os.environ, OMP_NUM_THREADS=str(a.threads), OPENBLAS_NUM_THREADS=str(a.threads),
+    env = dict(os.environ, OMP_NUM_THREADS=str(a.threads), OPENBLAS_NUM_THREADS=str(a.threads), MKL_NUM_THREADS=str(a.threads),
                CCX_NPROC_EQUATION_SOLVER=str(a.threads), PYTHONPATH=str(ROOT / "src"))
     work = pathlib.Path(tempfile.mkdtemp(prefix="bench_solid_"))
     try:
@@ -97,26 +102,32 @@ def main(argv=None) -> int:
         n_dof = model.K.shape[0]
         del model
         load0 = os.getloadavg()
-        t_lm, rss_lm, out = _run_measured([sys.executable, __file__, "--child", "--mesh-size", str(a.mesh_size),
-                                           "--n-modes", str(a.n_modes), "--factorization", a.factorization], env=env)
-        lm = json.loads(out.strip().splitlines()[-1])
-        t_cx, rss_cx, _ = _run_measured([ccx, "-i", "yi2007"], cwd=work, env=env)
+        runs = []
+        for fac in a.factorization.split(","):
+            t_lm, rss_lm, out, cpu_lm = _run_measured([sys.executable, __file__, "--child", "--mesh-size",
+                                                       str(a.mesh_size), "--n-modes", str(a.n_modes),
+                                                       "--factorization", fac.strip()], env=env)
+            runs.append((fac.strip(), t_lm, rss_lm, cpu_lm, json.loads(out.strip().splitlines()[-1])))
+        t_cx, rss_cx, _, cpu_cx = _run_measured([ccx, "-i", "yi2007"], cwd=work, env=env)
         f_cx = read_frequencies(work / "yi2007.dat")
         load1 = os.getloadavg()
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    f_lm = lm["freq_hz"]
-    diff = max(abs(x / y - 1) for x, y in zip(f_lm[1:], f_cx[1:]))
     print(f"model: yi2007, 8-node bricks, mesh {a.mesh_size:g} mm, {n_dof} dof, {a.n_modes} modes, "
           f"{a.threads} thread(s); load average {load0[0]:.2f} before, {load1[0]:.2f} after")
-    print(f"lmguide : {t_lm:8.2f} s  peak {rss_lm:8.1f} MiB  (import {lm['import_s']:.2f} s, mesh+assembly+springs "
-          f"{lm['build_s']:.2f} s, eigen {lm['solve_s']:.2f} s)")
-    print(f"          {lm['solver']}")
-    print(f"CalculiX: {t_cx:8.2f} s  peak {rss_cx:8.1f} MiB  ({ccx})")
-    print(f"ratio lmguide / CalculiX: time {t_lm / t_cx:.3f}, peak memory {rss_lm / rss_cx:.3f}")
-    print(f"largest frequency difference (modes 2..{a.n_modes}): {diff:.2e} relative")
-    print("frequencies [Hz] lmguide : " + " ".join(f"{x:.2f}" for x in f_lm))
-    print("frequencies [Hz] CalculiX: " + " ".join(f"{x:.2f}" for x in f_cx))
+    print(f"CalculiX: {t_cx:8.2f} s  processor {cpu_cx:8.2f} s  peak {rss_cx:8.1f} MiB  ({ccx})")
+    for fac, t_lm, rss_lm, cpu_lm, lm in runs:
+        f_lm = lm["freq_hz"]
+        diff = max(abs(x / y - 1) for x, y in zip(f_lm[1:], f_cx[1:]))
+        print(f"lmguide {lm['factorization']} (asked: {fac}): {t_lm:8.2f} s  processor {cpu_lm:8.2f} s  peak "
+              f"{rss_lm:8.1f} MiB  (import {lm['import_s']:.2f} s, mesh+assembly+springs {lm['build_s']:.2f} s, "
+              f"eigen {lm['solve_s']:.2f} s)")
+        print(f"          {lm['solver']}")
+        print(f"  ratio lmguide / CalculiX: time {t_lm / t_cx:.3f}, processor time {cpu_lm / cpu_cx:.3f}, "
+              f"peak memory {rss_lm / rss_cx:.3f}; largest frequency difference (modes 2..{a.n_modes}) "
+              f"{diff:.2e} relative")
+        print("  frequencies [Hz] lmguide : " + " ".join(f"{x:.2f}" for x in f_lm))
+    print("  frequencies [Hz] CalculiX: " + " ".join(f"{x:.2f}" for x in f_cx))
     return 0
 
 

@@ -3,7 +3,8 @@
 Run with ``python benchmarks/bench_virtual_test.py`` (add ``--quick`` for an 80 s sweep). It pins the
 numerical libraries to one thread, then prints, per shaker direction and in total:
 
-- the time to simulate the records and the samples per second (samples of the 12-channel record),
+- the time to simulate the records and the samples per second (samples of the 12-channel record;
+  the modal responses to the sweep, shared by the three directions, are computed with the first),
 - the time of the FRF estimation (H1, H2, coherence; whole-record DFT in 1 Hz bands, as
   ``run_virtual_test``) and of the LSCF/LSFD extraction, and how far the identified frequencies are
   from the model's own,
@@ -32,7 +33,8 @@ def main(quick: bool = False) -> None:
     from lmguide.experiments.modal_testing.frf import estimate_frf
     from lmguide.experiments.modal_testing.setup import SweptSine, setup_from_case
     from lmguide.experiments.modal_testing.shape_naming import channel_matrix
-    from lmguide.experiments.modal_testing.virtual import _channels, _linear_modes, _tail_s, simulate_test
+    from lmguide.experiments.modal_testing.virtual import (_channels, _linear_modes, _tail_s, simulate_test,
+                                                          simulate_tests)
     from lmguide.modal.rigid import rigid_modes
     from lmguide.parameters import get_case
 
@@ -45,9 +47,10 @@ def main(quick: bool = False) -> None:
           f"+ {_tail_s(setup):g} s of silence, "
           f"{setup.sample_rate_hz:g} Hz sampling, {n} samples x {3 * len(setup.sensors)} channels, one thread")
     total = {"sim": 0.0, "frf": 0.0, "ema": 0.0}
+    records = simulate_tests(modal, case.body.mass, setup, ("x", "y", "z"), tail_s=_tail_s(setup))
     for d in ("x", "y", "z"):
         t0 = time.perf_counter()
-        rec = simulate_test(modal, case.body.mass, setup, d, tail_s=_tail_s(setup))
+        rec = next(records)
         t1 = time.perf_counter()
         frf = estimate_frf(rec, f_max_hz=3200.0, resolution_hz=1.0, averaging="frequency")
         t2 = time.perf_counter()

@@ -30,7 +30,7 @@ from .records import Records, make_records
 from .setup import DIRECTIONS, TestSetup, estimate_virtual_test
 from .shape_naming import MeasuredModeName, channel_matrix, name_measured_mode
 
-__all__ = ["simulate_test", "run_virtual_test", "check_virtual_test", "first_mode_vs_force", "VirtualTestResult", "DirectionResult"]
+__all__ = ["simulate_test", "simulate_tests", "run_virtual_test", "check_virtual_test", "first_mode_vs_force", "VirtualTestResult", "DirectionResult"]
 
 _AXIS = {"x": np.array([1.0, 0, 0]), "y": np.array([0, 1.0, 0]), "z": np.array([0, 0, 1.0])}
 
@@ -75,12 +75,26 @@ def simulate_test(modal, mass: float, setup: TestSetup, direction: str, *, frict
     noise_fraction
         Gaussian noise added to each response, as a fraction of its RMS (0: none).
     tail_s
-        Silence after the sweep [s] (force 0) in which the response dies out, for whole-record FRFs.
+        Silence after the sweep [s] (force 0) in which the response dies out, for whole-record FFTs.
     block
         Samples computed at once (memory only).
     """
-    if direction not in DIRECTIONS:
-        raise InputError(f"got {direction!r}; allowed: x, y, z", "direction")
+    return next(simulate_tests(modal, mass, setup, (direction,), friction=friction, noise_fraction=noise_fraction,
+                               seed=seed, tail_s=tail_s, block=block))
+
+
+def simulate_tests(modal, mass: float, setup: TestSetup, directions=DIRECTIONS, *, friction=None,
+                   noise_fraction: float = 0.0, seed: int = 0, tail_s: float = 0.0, block: int = 2 ** 20):
+    """The records of each shaker direction in turn (a generator of :class:`Records`, parameters as
+    :func:`simulate_test`).
+
+    Every direction drives the same modes with the same sweep, only with another participation
+    ``g = phi^T Q`` of each mode; the modal equations being linear, each mode's response to the sweep
+    is computed once with ``g = 1`` and scaled by each direction's ``g``.
+    """
+    for direction in directions:
+        if direction not in DIRECTIONS:
+            raise InputError(f"got {direction!r}; allowed: x, y, z", "direction")
     fs = setup.sample_rate_hz
     dt = 1.0 / fs
     n_sweep = int(round(setup.sweep.duration_s * fs)) + 1
@@ -90,34 +104,39 @@ def simulate_test(modal, mass: float, setup: TestSetup, direction: str, *, frict
     def force_at(tt):
         return np.where(tt <= t_stop, setup.sweep.value(tt), 0.0)
 
-    d = _AXIS[direction]
-    p = np.asarray(setup.excitation[direction], dtype=float)
-    Q = np.concatenate([d, np.cross(p, d)])
     shapes, omega, zeta = _linear_modes(modal, setup, mass, friction is None)
-    gain = shapes.T @ Q
     t = np.arange(n) * dt
     force = force_at(t)
     tau, w = gauss_nodes(dt)
-    # modal states, block by block; each block starts from the eigen-coordinates the previous one ended with
-    acc6 = np.empty((6, n))
+    # each mode's acceleration per unit participation, block by block; each block starts from the
+    # eigen-coordinates the previous one ended with
+    unit = np.empty((omega.size, n))
     state = None
     for s0 in range(0, n, block):
         s1 = min(n, s0 + block)
-        tb = t[s0:s1]
-        fn = force_at(tb[None, :] + tau[:, None])
-        _, _, eta_dd, state = modal_states(fn, force[s0:s1], tau, w, dt, omega, zeta, gain, state)
-        acc6[:, s0:s1] = shapes @ eta_dd
-    if friction is not None:
-        acc6[0] = _friction_x(friction, mass, t, force * Q[0])
+        fn = force_at(t[s0:s1][None, :] + tau[:, None])
+        _, _, unit[:, s0:s1], state = modal_states(fn, force[s0:s1], tau, w, dt, omega, zeta, np.ones(omega.size),
+                                                   state)
+        del fn
     G = channel_matrix(_channels(setup.sensors), setup.sensors)
-    resp = G @ acc6
-    if noise_fraction > 0:
-        rng = np.random.default_rng(seed)
-        resp = resp + noise_fraction * resp.std(axis=1, keepdims=True) * rng.standard_normal(resp.shape)
-    src = (f"virtual test (synthetic): shaker {direction} at {tuple(round(v, 4) for v in p)} m, "
-           f"{setup.sweep.force_n:g} N sweep {setup.sweep.f_start_hz:g}-{setup.sweep.f_stop_hz:g} Hz at "
-           f"{setup.sweep.rate_hz_per_s:g} Hz/s")
-    return make_records(fs, force, resp, _channels(setup.sensors), "acceleration", force_channel="force", source=src)
+    for direction in directions:
+        d = _AXIS[direction]
+        p = np.asarray(setup.excitation[direction], dtype=float)
+        Q = np.concatenate([d, np.cross(p, d)])
+        gain = shapes.T @ Q
+        acc6 = (shapes * gain[None, :]) @ unit
+        if friction is not None:
+            acc6[0] = _friction_x(friction, mass, t, force * Q[0])
+        resp = G @ acc6
+        del acc6
+        if noise_fraction > 0:
+            rng = np.random.default_rng(seed)
+            resp = resp + noise_fraction * resp.std(axis=1, keepdims=True) * rng.standard_normal(resp.shape)
+        src = (f"virtual test (synthetic): shaker {direction} at {tuple(round(v, 4) for v in p)} m, "
+               f"{setup.sweep.force_n:g} N sweep {setup.sweep.f_start_hz:g}-{setup.sweep.f_stop_hz:g} Hz at "
+               f"{setup.sweep.rate_hz_per_s:g} Hz/s")
+        yield make_records(fs, force, resp, _channels(setup.sensors), "acceleration", force_channel="force", source=src)
+        del resp
 
 
 def _friction_x(friction, mass, t, fx):
@@ -262,14 +281,15 @@ def run_virtual_test(modal, mass_matrix, setup: TestSetup, directions=DIRECTIONS
     check_virtual_test(setup, len(directions))
     M = np.asarray(mass_matrix, dtype=float)
     out = []
-    for i, d in enumerate(directions):
-        if progress:
-            progress(f"shaker {d}: simulating {setup.sweep.duration_s:g} s", i / len(directions))
-        rec = simulate_test(modal, float(M[0, 0]), setup, d, friction=friction, noise_fraction=noise_fraction,
-                            tail_s=_tail_s(setup))
+    if progress:
+        progress(f"simulating {setup.sweep.duration_s:g} s", 0.0)
+    records = simulate_tests(modal, float(M[0, 0]), setup, directions, friction=friction,
+                             noise_fraction=noise_fraction, tail_s=_tail_s(setup))
+    for i, (d, rec) in enumerate(zip(directions, records)):
         if progress:
             progress(f"shaker {d}: FRFs and modal extraction", (i + 0.6) / len(directions))
         frf = estimate_frf(rec, f_max_hz=setup.sweep.f_stop_hz, resolution_hz=resolution_hz, averaging="frequency")
+        del rec  # one direction's records at a time
         f_hi = float(frf.freq_hz[-1])
         mp = extract_modes(frf, max(f_min_hz, float(frf.freq_hz[0])), f_hi, max_order=max_order)
         names = tuple(name_measured_mode(mp.shapes[:, k], frf.channels, setup.sensors, M)
