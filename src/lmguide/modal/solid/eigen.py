@@ -9,12 +9,14 @@ factorization never meets a zero pivot.
 
 The factorization of ``K - sigma M`` is a strategy chosen by name:
 
-``superlu``  scipy's SuperLU (always there; symmetric mode; nested-dissection ordering from the dof
-             coordinates when they are given, else its minimum-degree ordering of A^T + A)
-``cholmod``  CHOLMOD supernodal Cholesky from scikit-sparse (used first when importable)
-``pardiso``  Intel MKL PARDISO through pypardiso (used when importable and cholmod is not)
+``cholmod``   CHOLMOD supernodal Cholesky from scikit-sparse (the ``fast`` extra; needs SuiteSparse)
+``pardiso``   Intel MKL PARDISO, symmetric positive definite (Cholesky, METIS ordering) on the upper
+              triangle; MKL comes with pypardiso, a main dependency on x86-64
+``superlu``   scipy's SuperLU (always there; symmetric mode; nested-dissection ordering from the dof
+              coordinates when they are given, else its minimum-degree ordering of A^T + A)
 
-``auto`` takes the first of cholmod, pardiso, superlu that imports. The result says which ran.
+``auto`` takes the first of these that imports, in that order, which is the order of speed measured
+by ``benchmarks/bench_solid.py`` (see docs/solid-model.md). The result says which ran.
 """
 
 from __future__ import annotations
@@ -61,6 +63,8 @@ def upper_triangle(A) -> sp.csr_matrix:
     A.sort_indices()
     rows = np.repeat(np.arange(A.shape[0], dtype=np.int32), np.diff(A.indptr))
     keep = A.indices >= rows
+    if keep.all() and A.indices.dtype == np.int32 and A.indptr.dtype == np.int32:
+        return A  # already upper triangular
     indptr = np.zeros(A.shape[0] + 1, np.int64)
     np.cumsum(np.bincount(rows[keep], minlength=A.shape[0]), out=indptr[1:])
     del rows
@@ -84,7 +88,7 @@ def _pardiso(A, xyz=None):
     import pypardiso
 
     lib = pypardiso.PyPardisoSolver()  # loads libmkl_rt
-    U = A if getattr(A, "_upper_triangle", False) else upper_triangle(A)  # the symmetric types read it
+    U = upper_triangle(A)  # PARDISO's symmetric matrix types read the upper triangle
     n = U.shape[0]
     ia, ja = U.indptr.astype(np.int32, copy=False), U.indices.astype(np.int32, copy=False)
     a = np.ascontiguousarray(U.data, dtype=float)
@@ -128,23 +132,7 @@ def _pardiso(A, xyz=None):
     return solve
 
 
-def _cholespy(A, xyz=None):
-    """CHOLMOD's Cholesky as built into the self-contained cholespy wheel (its lower triangle is read)."""
-    import cholespy
-
-    L = sp.tril(A, format="csc")
-    L.sort_indices()
-    f = cholespy.CholeskySolverD(L.shape[0], L.indptr.astype(np.int32), L.indices.astype(np.int32),
-                                 np.ascontiguousarray(L.data, dtype=float), cholespy.MatrixType.CSC)
-    del L
-
-    def solve(b):
-        b = np.ascontiguousarray(b, dtype=float)
-        x = np.empty_like(b)
-        f.solve(b, x)
-        return x
-
-    return solve
+_pardiso.reads_upper_triangle = True  # lowest_modes builds K - sigma M as its upper triangle alone
 
 
 def _has(module):
@@ -160,7 +148,6 @@ def _has(module):
 FACTORIZATIONS = _REGISTRY
 for _name, _fn, _module, _doc in (("cholmod", _cholmod, "sksparse.cholmod", "CHOLMOD supernodal Cholesky (scikit-sparse)"),
                                   ("pardiso", _pardiso, "pypardiso", "MKL PARDISO, symmetric positive definite (pypardiso)"),
-                                  ("cholespy", _cholespy, "cholespy", "CHOLMOD Cholesky (cholespy)"),
                                   ("superlu", _superlu, "scipy.sparse.linalg", "SuperLU, symmetric mode (scipy)")):
     FACTORIZATIONS.register(_name, (_fn, _module, _doc), doc=_doc)
 
@@ -199,7 +186,7 @@ def lowest_modes(K, M, n_modes: int, *, shift_hz: float = 1.0, factorization: st
     K, M : sparse symmetric stiffness [N/m] and mass [kg] matrices (K may be singular)
     n_modes : number of modes
     shift_hz : the shift is ``sigma = -(2 pi shift_hz)^2`` [rad^2/s^2] (negative: see module doc)
-    factorization : ``auto``, ``cholmod``, ``pardiso`` or ``superlu``
+    factorization : ``auto`` or a name of :data:`FACTORIZATIONS` (``cholmod``, ``pardiso``, ``superlu``)
     tol : ARPACK relative tolerance (0: machine precision)
     xyz : optional (n_dof, 3) coordinates of each dof, for SuperLU's nested-dissection ordering
 
@@ -216,9 +203,8 @@ def lowest_modes(K, M, n_modes: int, *, shift_hz: float = 1.0, factorization: st
         raise InputError(f"got {shift_hz!r}; expected a positive frequency in Hz", "solid.shift_hz")
     sigma = -(2 * math.pi * shift_hz) ** 2
     name = _choose(factorization)
-    if name == "pardiso":  # only the upper triangle is read: half the memory of K - sigma M
-        A = upper_triangle(K) + (-sigma) * upper_triangle(M)
-        A._upper_triangle = True
+    if getattr(FACTORIZATIONS[name][0], "reads_upper_triangle", False):  # half the memory of K - sigma M
+        A = upper_triangle(upper_triangle(K) + (-sigma) * upper_triangle(M))
     else:
         A = (K - sigma * M).tocsc()
     solve, name = factorize(A, name, xyz)
