@@ -56,7 +56,7 @@ def test_linear_stand_in_does_not_shift(case):
     setup = setup_from_case(case)
     levels = first_mode_vs_force(case.body.mass, setup, [0.1, 5.0], f_max_hz=100.0)
     assert levels[0][1] == pytest.approx(setup.x_mode_freq_hz, abs=0.5)
-    assert levels[0][1] == levels[1][1]
+    assert levels[0][1] == pytest.approx(levels[1][1], rel=1e-12)  # the same up to round-off
 
 
 def test_undersampled_setup_is_refused(case):
@@ -158,8 +158,8 @@ def test_a_virtual_test_beyond_the_memory_is_refused_up_front_and_one_just_insid
     monkeypatch.setattr("lmguide.budget.memory_limit_bytes", lambda: 1.05 * est.memory_bytes)
     assert run_virtual_test(modal, case.body.mass_matrix, setup, ("z",)).directions
     monkeypatch.setattr("lmguide.budget.memory_limit_bytes", lambda: 0.95 * est.memory_bytes)
-    monkeypatch.setattr("lmguide.experiments.modal_testing.virtual.simulate_test",
-                        lambda *a, **k: pytest.fail("simulated"))
+    for name in ("simulate_test", "simulate_tests"):
+        monkeypatch.setattr(f"lmguide.experiments.modal_testing.virtual.{name}", lambda *a, **k: pytest.fail("simulated"))
     with pytest.raises(SizeError, match="samples.*--rate.*--sample-rate"):
         run_virtual_test(modal, case.body.mass_matrix, setup, ("z",))
 
@@ -182,7 +182,34 @@ def test_force_levels_at_a_sweep_far_too_slow_are_refused_before_simulating(case
     from lmguide.budget import SizeError
 
     setup = setup_from_case(case, sweep=SweptSine(1.0, 0.0, 3200.0, 1e-4))
-    monkeypatch.setattr("lmguide.experiments.modal_testing.virtual.simulate_test",
-                        lambda *a, **k: pytest.fail("simulated"))
+    for name in ("simulate_test", "simulate_tests"):
+        monkeypatch.setattr(f"lmguide.experiments.modal_testing.virtual.{name}", lambda *a, **k: pytest.fail("simulated"))
     with pytest.raises(SizeError, match="samples.*--rate"):  # 200 Hz / 1e-4 Hz/s = 2e6 s at 1600 Hz
         first_mode_vs_force(case.body.mass, setup, [0.1, 1.0])
+
+
+def test_records_of_all_directions_from_shared_modal_responses_equal_each_direction_on_its_own(case):
+    """One response per mode scaled by each direction's participation = each direction integrated with
+    its own participations (the modal equations are linear)."""
+    from lmguide.experiments.modal_testing.modal_response import gauss_nodes, modal_states
+    from lmguide.experiments.modal_testing.shape_naming import channel_matrix
+    from lmguide.experiments.modal_testing.virtual import _channels, _linear_modes, simulate_tests
+
+    modal = rigid_modes(case)
+    setup = setup_from_case(case, sweep=SweptSine(1.0, 0.0, 3200.0, 800.0))  # 4 s
+    recs = list(simulate_tests(modal, case.body.mass, setup, ("x", "y", "z"), tail_s=0.5, block=5000))
+    shapes, omega, zeta = _linear_modes(modal, setup, case.body.mass, True)
+    dt = 1 / setup.sample_rate_hz
+    t = np.arange(recs[0].n_samples) * dt
+    t_stop = round(setup.sweep.duration_s / dt) * dt
+    tau, w = gauss_nodes(dt)
+    force_at = (lambda tt: np.where(tt <= t_stop, setup.sweep.value(tt), 0.0))
+    G = channel_matrix(_channels(setup.sensors), setup.sensors)
+    for d, rec in zip("xyz", recs):
+        axis = np.eye(3)["xyz".index(d)]
+        Q = np.concatenate([axis, np.cross(setup.excitation[d], axis)])
+        eta_dd = modal_states(force_at(t[None, :] + tau[:, None]), force_at(t), tau, w, dt, omega, zeta,
+                              shapes.T @ Q)[2]
+        expected = G @ (shapes @ eta_dd)
+        np.testing.assert_allclose(rec.resp, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+        np.testing.assert_array_equal(rec.force_n, force_at(t))
