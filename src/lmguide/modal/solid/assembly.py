@@ -13,6 +13,11 @@ Linear elasticity, isotropic material per body: ``K = int eps(v) : C : eps(u) dV
 
 The quadratures are the full ones of CalculiX's C3D8 and C3D20, so the same mesh gives the same
 matrices in both codes. The geometry is mapped with the trilinear 8-node map (straight edges).
+
+A structured mesh is built of few distinct bricks (the same corner offsets in the same body): their
+element matrices are computed once each by scikit-fem, on one representative brick, and scattered
+to every brick of that shape (an element matrix does not change when its brick is translated); a
+mesh with more distinct bricks than an eighth of its elements is assembled element by element.
 """
 
 from __future__ import annotations
