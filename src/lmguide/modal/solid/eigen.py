@@ -9,9 +9,9 @@ factorization never meets a zero pivot.
 
 The factorization of ``K - sigma M`` is a strategy chosen by name:
 
-``cholmod``   CHOLMOD supernodal Cholesky from scikit-sparse (the ``fast`` extra; needs SuiteSparse)
 ``pardiso``   Intel MKL PARDISO, symmetric positive definite (Cholesky, METIS ordering) on the upper
               triangle; MKL comes with pypardiso, a main dependency on x86-64
+``cholmod``   CHOLMOD supernodal Cholesky from scikit-sparse (the ``fast`` extra; needs SuiteSparse)
 ``superlu``   scipy's SuperLU (always there; symmetric mode; nested-dissection ordering from the dof
               coordinates when they are given, else its minimum-degree ordering of A^T + A)
 
@@ -146,8 +146,8 @@ def _has(module):
 #: Factorization name -> (factorize function, module it needs, description), fastest first (the registry:
 #: another factorization registers itself with ``FACTORIZATIONS.register``).
 FACTORIZATIONS = _REGISTRY
-for _name, _fn, _module, _doc in (("cholmod", _cholmod, "sksparse.cholmod", "CHOLMOD supernodal Cholesky (scikit-sparse)"),
-                                  ("pardiso", _pardiso, "pypardiso", "MKL PARDISO, symmetric positive definite (pypardiso)"),
+for _name, _fn, _module, _doc in (("pardiso", _pardiso, "pypardiso", "MKL PARDISO, symmetric positive definite (pypardiso)"),
+                                  ("cholmod", _cholmod, "sksparse.cholmod", "CHOLMOD supernodal Cholesky (scikit-sparse)"),
                                   ("superlu", _superlu, "scipy.sparse.linalg", "SuperLU, symmetric mode (scipy)")):
     FACTORIZATIONS.register(_name, (_fn, _module, _doc), doc=_doc)
 
