@@ -75,3 +75,19 @@ def test_nested_dissection_is_a_permutation_with_less_fill_than_none():
     fill_nd = splu(A[p][:, p].tocsc(), permc_spec="NATURAL", diag_pivot_thresh=0.0, options=opts).L.nnz
     fill_natural = splu(A, permc_spec="NATURAL", diag_pivot_thresh=0.0, options=opts).L.nnz
     assert fill_nd < fill_natural
+
+
+@pytest.mark.skipif("pardiso" not in available_factorizations(), reason="pypardiso is not installed")
+def test_pardiso_matches_dense_eigh_on_a_free_free_solid():
+    from lmguide.modal.solid.assembly import assemble
+    from lmguide.modal.solid.mesh import structured_mesh
+
+    from .helpers import SMALL
+
+    a = assemble(structured_mesh(SMALL, 0.012, 1), "hex8")  # 810 dof, six free-free modes
+    lam = sla.eigh(a.K.toarray(), a.M.toarray(), eigvals_only=True, subset_by_index=[0, 9])
+    f_ref = np.sqrt(np.clip(lam, 0, None)) / (2 * np.pi)
+    f, _, info = lowest_modes(a.K, a.M, 10, factorization="pardiso")
+    assert info["factorization"] == "pardiso" and "PARDISO" in info["solver"]
+    np.testing.assert_allclose(f[6:], f_ref[6:], rtol=1e-8)
+    assert np.all(f[:6] < 1e-3 * f[6])
