@@ -9,12 +9,14 @@ factorization never meets a zero pivot.
 
 The factorization of ``K - sigma M`` is a strategy chosen by name:
 
-``superlu``  scipy's SuperLU (always there; symmetric mode; nested-dissection ordering from the dof
-             coordinates when they are given, else its minimum-degree ordering of A^T + A)
-``cholmod``  CHOLMOD supernodal Cholesky from scikit-sparse (used first when importable)
-``pardiso``  Intel MKL PARDISO through pypardiso (used when importable and cholmod is not)
+``pardiso``   Intel MKL PARDISO, symmetric positive definite (Cholesky, METIS ordering) on the upper
+              triangle; MKL comes with pypardiso, a main dependency on x86-64
+``cholmod``   CHOLMOD supernodal Cholesky from scikit-sparse (the ``fast`` extra; needs SuiteSparse)
+``superlu``   scipy's SuperLU (always there; symmetric mode; nested-dissection ordering from the dof
+              coordinates when they are given, else its minimum-degree ordering of A^T + A)
 
-``auto`` takes the first of cholmod, pardiso, superlu that imports. The result says which ran.
+``auto`` takes the first of these that imports, in that order, which is the order of speed measured
+by ``benchmarks/bench_solid.py`` (see docs/solid-model.md). The result says which ran.
 """
 
 from __future__ import annotations
@@ -55,10 +57,82 @@ def _cholmod(A, xyz=None):
     return cholesky(A.tocsc())
 
 
+def upper_triangle(A) -> sp.csr_matrix:
+    """The upper triangle (diagonal included) of a sparse matrix, CSR with sorted int32 indices."""
+    A = sp.csr_matrix(A)
+    A.sort_indices()
+    rows = np.repeat(np.arange(A.shape[0], dtype=np.int32), np.diff(A.indptr))
+    keep = A.indices >= rows
+    if keep.all() and A.indices.dtype == np.int32 and A.indptr.dtype == np.int32:
+        return A  # already upper triangular
+    indptr = np.zeros(A.shape[0] + 1, np.int64)
+    np.cumsum(np.bincount(rows[keep], minlength=A.shape[0]), out=indptr[1:])
+    del rows
+    U = sp.csr_matrix((A.data[keep], A.indices[keep].astype(np.int32), indptr.astype(np.int32)), shape=A.shape)
+    U.has_sorted_indices = True
+    return U
+
+
 def _pardiso(A, xyz=None):
+    """MKL PARDISO for a real symmetric positive definite matrix (``mtype = 2``: Cholesky, METIS
+    nested-dissection ordering, no iterative refinement: the Cholesky factor is backward stable),
+    factorized once; each solve is PARDISO's phase 33 on that factor.
+
+    pypardiso finds MKL's runtime library (the ``mkl`` wheel) and loads it; the calls are made here
+    because ``pypardiso.factorized`` treats the matrix as unsymmetric (an LU factor of twice the
+    size) and compares the matrix with a stored copy on every solve.
+    """
+    import ctypes
+    import weakref
+
     import pypardiso
 
-    return pypardiso.factorized(A.tocsr())
+    lib = pypardiso.PyPardisoSolver()  # loads libmkl_rt
+    U = upper_triangle(A)  # PARDISO's symmetric matrix types read the upper triangle
+    n = U.shape[0]
+    ia, ja = U.indptr.astype(np.int32, copy=False), U.indices.astype(np.int32, copy=False)
+    a = np.ascontiguousarray(U.data, dtype=float)
+    del U
+    pt = np.zeros(64, np.int64)  # PARDISO's handle of its internal data
+    iparm = np.zeros(64, np.int32)
+    iparm[0] = 1    # the values below, not PARDISO's defaults
+    iparm[1] = 2    # fill-reducing ordering: METIS nested dissection
+    iparm[7] = 0    # no iterative refinement
+    iparm[9] = 13   # pivot perturbation 1e-13 (unused for a positive definite matrix)
+    iparm[17] = -1  # report the factor's non-zeros
+    iparm[34] = 1   # zero-based indices (scipy's own arrays)
+    perm = np.zeros(n, np.int32)
+    i32 = ctypes.POINTER(ctypes.c_int32)
+    f64 = ctypes.POINTER(ctypes.c_double)
+    one = ctypes.c_int32(1)
+
+    def call(phase, b, x):
+        err = ctypes.c_int32(0)
+        nrhs = 1 if b.ndim == 1 else b.shape[1]
+        lib._mkl_pardiso(pt.ctypes.data_as(ctypes.POINTER(ctypes.c_int64)), ctypes.byref(one), ctypes.byref(one),
+                         ctypes.byref(ctypes.c_int32(2)), ctypes.byref(ctypes.c_int32(phase)),
+                         ctypes.byref(ctypes.c_int32(n)), a.ctypes.data_as(f64), ia.ctypes.data_as(i32),
+                         ja.ctypes.data_as(i32), perm.ctypes.data_as(i32), ctypes.byref(ctypes.c_int32(nrhs)),
+                         iparm.ctypes.data_as(i32), ctypes.byref(ctypes.c_int32(0)), b.ctypes.data_as(f64),
+                         x.ctypes.data_as(f64), ctypes.byref(err))
+        if err.value != 0:
+            raise SolverError(f"MKL PARDISO failed in phase {phase} with error {err.value}"
+                              + (" (the matrix is not positive definite)" if err.value == -4 else ""))
+
+    dummy = np.zeros(1)
+    call(12, dummy, dummy)  # ordering, symbolic and numeric factorization
+
+    def solve(b):
+        b = np.asfortranarray(b, dtype=float)
+        x = np.zeros_like(b)
+        call(33, b, x)
+        return np.ascontiguousarray(x)
+
+    weakref.finalize(solve, call, -1, dummy, dummy)  # phase -1 frees the factor, held in MKL's memory
+    return solve
+
+
+_pardiso.reads_upper_triangle = True  # lowest_modes builds K - sigma M as its upper triangle alone
 
 
 def _has(module):
@@ -72,8 +146,8 @@ def _has(module):
 #: Factorization name -> (factorize function, module it needs, description), fastest first (the registry:
 #: another factorization registers itself with ``FACTORIZATIONS.register``).
 FACTORIZATIONS = _REGISTRY
-for _name, _fn, _module, _doc in (("cholmod", _cholmod, "sksparse.cholmod", "CHOLMOD supernodal Cholesky (scikit-sparse)"),
-                                  ("pardiso", _pardiso, "pypardiso", "MKL PARDISO (pypardiso)"),
+for _name, _fn, _module, _doc in (("pardiso", _pardiso, "pypardiso", "MKL PARDISO, symmetric positive definite (pypardiso)"),
+                                  ("cholmod", _cholmod, "sksparse.cholmod", "CHOLMOD supernodal Cholesky (scikit-sparse)"),
                                   ("superlu", _superlu, "scipy.sparse.linalg", "SuperLU, symmetric mode (scipy)")):
     FACTORIZATIONS.register(_name, (_fn, _module, _doc), doc=_doc)
 
@@ -112,7 +186,7 @@ def lowest_modes(K, M, n_modes: int, *, shift_hz: float = 1.0, factorization: st
     K, M : sparse symmetric stiffness [N/m] and mass [kg] matrices (K may be singular)
     n_modes : number of modes
     shift_hz : the shift is ``sigma = -(2 pi shift_hz)^2`` [rad^2/s^2] (negative: see module doc)
-    factorization : ``auto``, ``cholmod``, ``pardiso`` or ``superlu``
+    factorization : ``auto`` or a name of :data:`FACTORIZATIONS` (``cholmod``, ``pardiso``, ``superlu``)
     tol : ARPACK relative tolerance (0: machine precision)
     xyz : optional (n_dof, 3) coordinates of each dof, for SuperLU's nested-dissection ordering
 
@@ -128,8 +202,12 @@ def lowest_modes(K, M, n_modes: int, *, shift_hz: float = 1.0, factorization: st
     if not (shift_hz > 0 and math.isfinite(shift_hz)):
         raise InputError(f"got {shift_hz!r}; expected a positive frequency in Hz", "solid.shift_hz")
     sigma = -(2 * math.pi * shift_hz) ** 2
-    A = (K - sigma * M).tocsc()
-    solve, name = factorize(A, factorization, xyz)
+    name = _choose(factorization)
+    if getattr(FACTORIZATIONS[name][0], "reads_upper_triangle", False):  # half the memory of K - sigma M
+        A = upper_triangle(upper_triangle(K) + (-sigma) * upper_triangle(M))
+    else:
+        A = (K - sigma * M).tocsc()
+    solve, name = factorize(A, name, xyz)
     del A  # the factor is all that is needed from here on
     op = spla.LinearOperator((n, n), matvec=lambda x: solve(np.asarray(x, float)), dtype=float)
     # In shift-invert mode ARPACK applies only (K - sigma M)^-1 and M; K itself is not multiplied.
