@@ -1,6 +1,5 @@
 """Life of every carriage of an axis: the axis solution's carriage loads rated as single carriages are."""
 
-import math
 import tomllib
 
 import numpy as np

@@ -228,8 +228,6 @@ def virtual_test(
 ):
     """Run the paper's modal test on the model (simulated, synthetic records) and process it like measured data:
     a Table 1 of identified, named modes [Hz] next to the model's own frequencies."""
-    from dataclasses import replace
-
     from rich.progress import Progress
 
     from ..experiments.modal_testing.setup import setup_from_case

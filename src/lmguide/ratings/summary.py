@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 from ..case import Case
 from ..errors import InputError
-from .carriage import CarriageLife, single_carriage_life
+from .carriage import single_carriage_life
 from .duty import DutyCycle
 from .from_case import ratings_from_case
 from .preload import PreloadClass, PreloadState, preload_classes, preload_state

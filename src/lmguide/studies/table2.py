@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from ..ballset import solve_equilibrium
 from ..case import Case
 from ..modal.closed_form import closed_form_modes
