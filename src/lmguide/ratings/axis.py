@@ -10,11 +10,12 @@ with its type's ratings, exactly as a single carriage is. A duty for an axis nam
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
 from ..assembly import Axis, axis_from_case, solve_axis
+from ..assembly.statics import prepare
 from ..case import Case, ExternalLoad
 from ..errors import CaseError
 from .carriage import CarriageLife, LiftOff, carriage_life, reference_life
@@ -107,12 +108,13 @@ def axis_life(case: Case, duty: DutyCycle | None = None) -> AxisLife:
                 where = "" if c.type_name == "default" else f" (carriage type {c.type_name!r})"
                 raise CaseError(f"{exc.args[0]}{where}", exc.field) from None
             ratings[c.type_name] = (r, reference_life(t, r))
-    statics = [solve_axis(axis, lc.axis_load_case) for lc in duty.load_cases]
+    balls = prepare(axis)  # the balls and the preload state, shared by every load case
+    statics = [solve_axis(axis, lc.axis_load_case, balls=balls) for lc in duty.load_cases]
     lives = []
     for k, c in enumerate(axis.carriages):
         t = axis.carriage_types[c.type_name]
         r, ref = ratings[c.type_name]
-        cases, balls = [], []
+        cases, loads = [], []
         for lc, st in zip(duty.load_cases, statics):
             cl = st.carriages[k]
             cases.append(LoadCase(lc.name, ExternalLoad(fy=cl.fy_n, fz=cl.fz_n, mx=cl.mx_nm, my=cl.my_nm, mz=cl.mz_nm),
@@ -120,18 +122,13 @@ def axis_life(case: Case, duty: DutyCycle | None = None) -> AxisLife:
             mine = st.ball_carriage == k
             b = st.balls
             if cl.balls_in_contact == 0:
-                balls.append(LiftOff(f"load case {lc.axis_load_case!r} lifts carriage {c.name!r} off every ball"))
+                loads.append(LiftOff(f"load case {lc.axis_load_case!r} lifts carriage {c.name!r} off every ball"))
                 continue
-            pos = b.position_m[mine] - np.asarray(cl.origin_m)
-            balls.append(replace(b, position_m=pos, row=b.row[mine], normal=b.normal[mine],
-                                 contact_angle_rad=b.contact_angle_rad[mine],
-                                 contact_angle_change_rad=b.contact_angle_change_rad[mine],
-                                 deflection_m=b.deflection_m[mine], load_n=b.load_n[mine],
-                                 stiffness_n_per_m=b.stiffness_n_per_m[mine], tangent_n_per_m=b.tangent_n_per_m[mine],
-                                 in_contact=b.in_contact[mine]))
-        own = DutyCycle(tuple(cases), duty.motion, duty.fw, duty.reliability,
-                        f"{duty.source}; this carriage's share from the axis solution")
-        lives.append(carriage_life(r, t, own, balls, reference=ref, name=c.name))
+            own = replace(b, **{f.name: getattr(b, f.name)[mine] for f in fields(b)})  # every per-ball array
+            loads.append(replace(own, position_m=own.position_m - np.asarray(cl.origin_m)))
+        duty_k = DutyCycle(tuple(cases), duty.motion, duty.fw, duty.reliability,
+                           f"{duty.source}; this carriage's share from the axis solution")
+        lives.append(carriage_life(r, t, duty_k, loads, reference=ref, name=c.name))
     notes = ("carriage loads from the rigid table on every ball of every carriage (statically indeterminate), "
              "each load case solved on its own",
              "ball x positions of each carriage measured from its reference point")

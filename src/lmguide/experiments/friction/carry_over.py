@@ -72,12 +72,13 @@ def record_frequency_hz(record) -> float:
     return float((up.size - 1) / (tc[-1] - tc[0]))
 
 
-def measured_breakaway(records) -> tuple[float, float, float] | None:
+def measured_breakaway(records, freqs_hz=None) -> tuple[float, float, float] | None:
     """``(estimate, held, slid)`` [N] from quasi-static records (see the module docstring), or None when no
-    record slid (the break-away force is then above the largest amplitude and must be given)."""
-    rows = sorted(((0.5 * float(np.ptp(r.force_n)),
-                    loop_metrics(r.t_s, r.force_n, r.disp_m, record_frequency_hz(r)).mean_slope_n_per_m)
-                   for r in records), key=lambda p: p[0])
+    record slid (the break-away force is then above the largest amplitude and must be given).
+    ``freqs_hz``: each record's :func:`record_frequency_hz`, where already known."""
+    freqs_hz = [record_frequency_hz(r) for r in records] if freqs_hz is None else freqs_hz
+    rows = sorted(((0.5 * float(np.ptp(r.force_n)), loop_metrics(r.t_s, r.force_n, r.disp_m, f).mean_slope_n_per_m)
+                   for r, f in zip(records, freqs_hz)), key=lambda p: p[0])
     for (a0, k0), (a1, k1) in zip(rows, rows[1:]):
         if np.isfinite(k0) and k0 > 0 and not (np.isfinite(k1) and k1 > SLID_SLOPE_RATIO * k0):
             return 0.5 * (a0 + a1), a0, a1
@@ -131,7 +132,9 @@ def carry_over(records, fit_level_n: float | None = None, *, breakaway_force_n: 
     breakaway_force_n
         Break-away force [N]; default measured from the records (:func:`measured_breakaway`).
     """
-    recs = [r for r in records if record_frequency_hz(r) <= 1.0]
+    measured = [(r, record_frequency_hz(r)) for r in records]
+    recs = [r for r, f in measured if f <= 1.0]
+    freqs = [f for _, f in measured if f <= 1.0]  # of recs, in their order
     if not recs:
         raise InputError("no record is quasi-static (at most 1 Hz); the carry-over test needs slow loops", "records")
     amps = [0.5 * float(np.ptp(r.force_n)) for r in recs]
@@ -146,7 +149,7 @@ def carry_over(records, fit_level_n: float | None = None, *, breakaway_force_n: 
     fit_rec = recs[fi]
     breakaway_note = "given"
     if breakaway_force_n is None:
-        found = measured_breakaway(recs)
+        found = measured_breakaway(recs, freqs)
         if found is None:
             raise InputError(f"no record slid (force amplitudes {levels}), so the break-away force is above the largest "
                              "and cannot be measured; give it (--breakaway)", "--breakaway")
@@ -157,7 +160,7 @@ def carry_over(records, fit_level_n: float | None = None, *, breakaway_force_n: 
     pre = [r for r, a in zip(recs, amps) if a < breakaway_force_n]
     virgin_rec = max(pre, key=lambda r: np.ptp(r.force_n))
     # LuGre, the paper's protocol: start sigma0 from the loop's tip secant
-    m = loop_metrics(fit_rec.t_s, fit_rec.force_n, fit_rec.disp_m, record_frequency_hz(fit_rec))
+    m = loop_metrics(fit_rec.t_s, fit_rec.force_n, fit_rec.disp_m, freqs[fi])
     start = LuGre(bristle_stiffness_n_per_m=max(m.mean_slope_n_per_m, 1.0) * 2, bristle_damping_n_s_per_m=100.0,
                   viscous_n_s_per_m=10.0, coulomb_force_n=breakaway_force_n, static_force_n=breakaway_force_n,
                   stribeck_velocity_m_s=1e-3)
@@ -180,14 +183,14 @@ def carry_over(records, fit_level_n: float | None = None, *, breakaway_force_n: 
         fm, model=ms05, notes=fm.notes + (f"last element's slip force set to make the total {breakaway_force_n:.4g} N",))
     fits["maxwell-slip@virgin"] = fit_maxwell_slip([virgin_rec], n_elements)
     rel, slopes, preds = {}, {}, {}
-    meas = [loop_metrics(r.t_s, r.force_n, r.disp_m, record_frequency_hz(r)).mean_slope_n_per_m for r in recs]
+    meas = [loop_metrics(r.t_s, r.force_n, r.disp_m, f).mean_slope_n_per_m for r, f in zip(recs, freqs)]
     for name, fr in fits.items():
         rel[name], slopes[name], preds[name] = [], [], []
-        for r in recs:
+        for r, f in zip(recs, freqs):
             fp = predict_force(fr.model, r)
             preds[name].append(fp)
             rel[name].append(float(np.sqrt(np.mean((fp - r.force_n) ** 2)) / np.ptp(r.force_n)))
-            slopes[name].append(loop_metrics(r.t_s, fp, r.disp_m, record_frequency_hz(r)).mean_slope_n_per_m)
+            slopes[name].append(loop_metrics(r.t_s, fp, r.disp_m, f).mean_slope_n_per_m)
     return CarryOver(tuple(r.label for r in recs), tuple(amps), tuple(meas), fits,
                      {k: tuple(v) for k, v in rel.items()}, {k: tuple(v) for k, v in slopes.items()},
                      preds, tuple(recs), any(r.synthetic for r in recs), float(breakaway_force_n),

@@ -287,8 +287,6 @@ def run_virtual_test(modal, mass_matrix, setup: TestSetup, directions=DIRECTIONS
         Optional callable ``progress(message, fraction)``.
     """
     check_virtual_test(setup, len(directions))
-    if "x" in directions and friction is None and setup.x_mode_freq_hz is None:
-        raise InputError(NO_X_MODEL, "--directions")
     M = np.asarray(mass_matrix, dtype=float)
     out = []
     if progress:

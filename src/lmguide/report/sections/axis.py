@@ -20,10 +20,12 @@ def render(ctx) -> SectionContent:
     import plotly.graph_objects as go
 
     from ...assembly import axis_from_case, solve_axis
+    from ...assembly.statics import prepare
     from ...modal.axis import axis_modes
 
     axis = axis_from_case(ctx.case)
-    statics = [solve_axis(axis, lc.name) for lc in axis.load_cases]
+    balls = prepare(axis)  # shared by every load case
+    statics = [solve_axis(axis, lc.name, balls=balls) for lc in axis.load_cases]
     items = [Text(f"{len(axis.carriages)} carriages on {len(axis.rails)} rails; "
                   f"{len(axis.load_cases)} load cases solved on every ball of every carriage (the table rigid, "
                   "statically indeterminate). Forces and moments are those the table exerts on each carriage, "
