@@ -21,11 +21,13 @@ import scipy.sparse as sp
 from scipy.sparse.linalg import spsolve, splu
 
 from ..ballset.forces import ball_state, ball_tangents, generalized_force, potential_energy, tangent_stiffness
+from ..ballset.newton import step_at_rounding
 from ..budget import check_estimate
 from ..errors import CaseError, ConvergenceError
 from .balls import AxisBalls
 from .description import Axis
 from .rail import RailBeam, estimate_rails, groove_motion_map, rail_beam
+from .rounding import Stall, ball_motion, load_scaled_reference, rounding_floor
 
 __all__ = ["RailSupport", "RailState", "rail_support", "solve_elastic", "tangent_blocks", "condensed_stiffness"]
 
@@ -151,7 +153,11 @@ def solve_elastic(axis: Axis, ab: AxisBalls, rs: RailSupport, f_ext, u0=None, r0
     scale = max(max(float(np.max(g.balls.coefficient * np.maximum(g.balls.interference_m, 0.0) ** 1.5, initial=0.0))
                     for g in ab.groups), float(np.abs(f_ext).max()), 1e-12)
     tol_abs = tol * scale
-    K_ref = sum(g.reference_stiffness for g in ab.groups)[np.ix_(a, a)]
+    K_ref = load_scaled_reference(axis, ab, scale)[np.ix_(a, a)]
+    trace_ref = float(np.trace(K_ref))
+    ball_floor = rounding_floor(ab)
+    full = np.zeros(len(u))
+    stalled = Stall(ball_floor)
     runaway = 10 * max(axis.carriage_types[g.type_name].ball_diameter for g in ab.groups)
     abs_rail = abs(rs.stiffness)
     res_u, res_r, energy, Ks, states = _evaluate(ab, rs, u, r, f_ext, True)
@@ -168,11 +174,19 @@ def solve_elastic(axis: Axis, ab: AxisBalls, rs: RailSupport, f_ext, u0=None, r0
             break
         K_uu, K_ur, K_rr = Ks
         A_uu = K_uu[np.ix_(a, a)].copy()
-        if np.trace(K_ref) > 1e3 * np.trace(A_uu):
+        trace_k = float(np.trace(A_uu))
+        if trace_ref > 1e3 * trace_k:
             A_uu += 1e-3 * K_ref
-        A_uu.flat[:: na + 1] += 1e-12 * max(np.trace(A_uu), np.trace(K_ref)) / na
+        A_uu.flat[:: na + 1] += 1e-12 * max(np.trace(A_uu), trace_ref) / na
         A = sp.bmat([[sp.csr_matrix(A_uu), sp.csr_matrix(K_ur[a])], [sp.csr_matrix(K_ur[a].T), K_rr]], format="csc")
         step = spsolve(A, R)
+        full[a] = step[:na]
+        # no ball moved past the rounding of its position, or the iteration stalled there
+        # (lmguide.assembly.rounding): the caller judges what is left unbalanced (lmguide.ballset.resolution)
+        moved = ball_motion(ab, full, rs, step[na:])
+        if step_at_rounding(moved, ball_floor, trace_k, trace_ref) or stalled(res_norm, moved):
+            status = 0
+            break
         slope = -R @ step
         t = 1.0
         while True:

@@ -29,10 +29,13 @@ from ..ballset import BallLoads
 from ..ballset.kernel import _evaluate as _ball_loop
 from ..ballset.forces import ball_state, ball_tangents, tangent_stiffness
 from ..ballset.load_bound import inside_load, least_ball_load, refuse_past_hard_limits
+from ..ballset.newton import step_at_rounding
+from ..ballset.resolution import dwarfed_load_warnings, refuse_unresolved
 from ..contact.validity import soft_limits_past
 from ..errors import ConvergenceError, InputError
 from .balls import DOF_NAMES, AxisBalls, axis_balls
 from .description import Axis, LoadCase, lever_to_point
+from .rounding import ball_motion, load_scaled_reference, rounding_floor
 
 __all__ = ["CarriageLoad", "AxisStatics", "solve_axis", "solve_axis_load", "prepare"]
 
@@ -313,9 +316,31 @@ def solve_axis_load(axis: Axis, f_ext, *, balls: AxisBalls | None = None, name: 
 
         u, r, it, res_norm, _, _ = solve_elastic(axis, ab, ab.rails, f_ext, start, ab.preload_rail_displacement,
                                                  tol, max_iter)
-        return _result(axis, ab, u, f_ext, name, it, res_norm, r)
-    u, it, res_norm = _newton(axis, ab, f_ext, start, tol, max_iter)
-    return _result(axis, ab, u, f_ext, name, it, res_norm)
+        st = _result(axis, ab, u, f_ext, name, it, res_norm, r)
+    else:
+        u, it, res_norm = _newton(axis, ab, f_ext, start, tol, max_iter)
+        st = _result(axis, ab, u, f_ext, name, it, res_norm)
+    return judge_rounding(st, ab, tol)
+
+
+def judge_rounding(st: AxisStatics, ab: AxisBalls, tol: float) -> AxisStatics:
+    """``st`` with the warning of a solve whose preload dwarfs its load (:mod:`lmguide.ballset.resolution`).
+
+    Raises
+    ------
+    ConvergenceError
+        If the solve ended at the rounding of the ball positions with its load unresolved, or if a load
+        leaves every ball out of contact (below any force the balls resolve, without preload)."""
+    scale = _force_scale(ab, st.load)
+    refuse_unresolved(st.residual_n, tol * scale, scale, f"({_load_text(st.load)})",
+                      float(np.max(st.balls.deflection_m, initial=0.0)), "the carriage types' preload.interference")
+    if np.any(st.load != 0) and not np.any(st.balls.in_contact):
+        raise ConvergenceError(
+            f"no ball is in contact at equilibrium under the load ({_load_text(st.load)}): the carriages have no "
+            "preload and the load is below any force the balls resolve; give a preload (the carriage types' "
+            "preload.interference) or a larger load")
+    more = dwarfed_load_warnings(st.residual_n, scale, float(np.abs(st.load).max()))
+    return dataclasses.replace(st, warnings=st.warnings + more) if more else st
 
 
 def _refuse_past_limits(axis: Axis, ab: AxisBalls, f_ext) -> None:
@@ -360,19 +385,31 @@ def _carriage_validity(axis: Axis, ab: AxisBalls, load: np.ndarray) -> tuple[tup
     return tuple(w for j in sorted(found) for w in found[j]), tuple(dict.fromkeys(keys))
 
 
+def _force_scale(ab: AxisBalls, f_ext) -> float:
+    """The solve's force scale [N]: the largest preload ball force or load component."""
+    return max(max(float(np.max(g.balls.coefficient * np.maximum(g.balls.interference_m, 0.0) ** 1.5, initial=0.0))
+                   for g in ab.groups), float(np.abs(f_ext).max()), 1e-12)
+
+
 def _newton(axis: Axis, ab: AxisBalls, f_ext, u0, tol: float, max_iter: int):
-    """Newton with energy backtracking from ``u0``; returns (u, iterations, imbalance)."""
+    """Newton with energy backtracking from ``u0``; returns (u, iterations, imbalance).
+
+    The iterations end at an imbalance within the tolerance, or where a step moves no ball past the rounding of
+    its position (:mod:`lmguide.assembly.rounding`); the caller judges the latter
+    (:func:`lmguide.ballset.resolution.refuse_unresolved`)."""
     a = ab.active
-    scale = max(max(float(np.max(g.balls.coefficient * np.maximum(g.balls.interference_m, 0.0) ** 1.5, initial=0.0))
-                    for g in ab.groups), float(np.abs(f_ext).max()), 1e-12)
+    scale = _force_scale(ab, f_ext)
     tol_abs = tol * scale
-    K_ref = sum(g.reference_stiffness for g in ab.groups)[np.ix_(a, a)]
+    K_ref = load_scaled_reference(axis, ab, scale)[np.ix_(a, a)]
+    trace_ref = float(np.trace(K_ref))
+    floor = rounding_floor(ab)
     runaway = 10 * max(axis.carriage_types[g.type_name].ball_diameter for g in ab.groups)
     u = np.zeros(6) if u0 is None else np.array(u0, dtype=float)
     if axis.drive is None:
         u[0] = 0.0
     res, energy, K = _evaluate(ab, u, f_ext, True)
     it, status, res_norm = 0, 1, np.inf
+    full = np.zeros(6)
     for it in range(1, max_iter + 1):
         r = res[a]
         res_norm = float(np.sqrt(r @ r))
@@ -380,10 +417,15 @@ def _newton(axis: Axis, ab: AxisBalls, f_ext, u0, tol: float, max_iter: int):
             status = 0
             break
         A = K[np.ix_(a, a)].copy()
-        if np.trace(K_ref) > 1e3 * np.trace(A):
+        trace_k = float(np.trace(A))
+        if trace_ref > 1e3 * trace_k:
             A += 1e-3 * K_ref
-        A.flat[:: len(a) + 1] += 1e-12 * max(np.trace(A), np.trace(K_ref)) / len(a)
+        A.flat[:: len(a) + 1] += 1e-12 * max(np.trace(A), trace_ref) / len(a)
         step = np.linalg.solve(A, r)
+        full[a] = step
+        if step_at_rounding(ball_motion(ab, full), floor, trace_k, trace_ref):
+            status = 0
+            break
         slope = -r @ step
         t = 1.0
         while True:

@@ -19,7 +19,8 @@ from ..case import Case, ExternalLoad
 from ..case.validate import row_span_warnings
 from ..errors import ConvergenceError
 from .forces import ball_state, ball_tangents, reference_approach, tangent_stiffness
-from .newton import UNRESOLVED, newton_equilibrium
+from .newton import newton_equilibrium
+from .resolution import dwarfed_load_warnings, refuse_unresolved
 from ..budget import check_estimate
 from .layout import BallSet, ball_set, estimate_equilibrium
 from .load_bound import least_ball_load, refuse_past_hard_limits
@@ -283,14 +284,7 @@ def solve_equilibrium(case: Case, load: ExternalLoad | None = None, *, balls: Ba
         raise ConvergenceError(f"equilibrium not reached in {max_iter} iterations (imbalance {res_norm:.3g}, "
                                f"tolerance {tol * scale:.3g})")
     approach, p, n, k, dist = ball_state(balls, q, G)
-    at_rounding = res_norm > tol * scale  # ended at rounding (lmguide.ballset.newton._below_rounding)
-    if at_rounding and res_norm > UNRESOLVED * scale:
-        raise ConvergenceError(
-            f"the load {_load_text(load)} is too small to resolve on these balls: their approaches (at most "
-            f"{max(float(np.max(approach)), 0.0):.3g} m) are at the rounding of the ball positions, and "
-            f"{res_norm:.3g} N is left unbalanced, {res_norm / scale:.2g} of the solve's force scale (the largest "
-            f"preload ball force or load component, {scale:.3g} N; at most {UNRESOLVED:g} is accepted); give a "
-            "preload (preload.interference) or a larger load")
+    refuse_unresolved(res_norm, tol * scale, scale, _load_text(load), float(np.max(approach)))
     if not np.any(p > 0):
         raise ConvergenceError(
             f"no ball is in contact at equilibrium (preload interference {case.preload.interference * 1e6:.4g} um, "
@@ -319,12 +313,7 @@ def solve_equilibrium(case: Case, load: ExternalLoad | None = None, *, balls: Ba
     if balls.contacts is not None:
         warnings = warnings + most_loaded_ball_warnings(case, balls.contacts, p, balls.row)
     warnings = row_span_warnings(case) + warnings
-    load_scale = float(np.abs(f_ext).max())
-    if at_rounding and load_scale > 0 and res_norm > 1e-3 * load_scale:
-        warnings = warnings + (
-            f"the solve ended at the rounding of the ball positions with {res_norm:.3g} N (N m) unbalanced, "
-            f"{100 * res_norm / load_scale:.2g} % of the load's largest component: the preload's ball forces "
-            f"({scale:.3g} N) dwarf the load, whose effect is resolved only to that share",)
+    warnings = warnings + dwarfed_load_warnings(res_norm, scale, float(np.abs(f_ext).max()))
     T3 = np.zeros((balls.n, 3, 3))
     T3[:, 1:, 1:] = T2
     normal3 = np.column_stack([np.zeros(balls.n), n])

@@ -16,7 +16,7 @@ import numpy as np
 
 from .forces import contact_law, contact_tangent
 
-__all__ = ["newton_equilibrium"]
+__all__ = ["newton_equilibrium", "step_at_rounding", "UNRESOLVED"]
 
 # lever rows over (y, z, rx, ry, rz): gy = [1, 0, -pz, 0, px], gz = [0, 1, py, -px, 0]
 _ONE, _ZERO = 1.0, 0.0
@@ -103,14 +103,21 @@ def _below_rounding(step, lever, floor, K, trace_ref) -> bool:
 
     Below it the residual is rounding, not imbalance: under a load of nanonewtons without preload the
     balls' approaches are picometres or less, and the relative rounding of ``distance - s`` exceeds any
-    relative force tolerance. The step (y, z in m, rotations in rad) is measured at the farthest ball. A
-    step damped by the reference stiffness (``trace_ref`` above 1000 traces of ``K``: 1e-3 of it is added
-    to ``K``) counts as long as the undamped step, by the ratio of the traces."""
+    relative force tolerance. The step (y, z in m, rotations in rad) is measured at the farthest ball
+    (:func:`step_at_rounding`)."""
     moved = max(abs(step[0]), abs(step[1]), lever * max(abs(step[2]), abs(step[3]), abs(step[4])))
-    if moved > floor:  # most steps: the damping below only lengthens it
+    if moved > floor:  # most steps: the damping of step_at_rounding only lengthens it
         return False
-    trace_k = _trace(K)
-    if not trace_k > 0.0:
+    return step_at_rounding(moved, floor, _trace(K), trace_ref)
+
+
+def step_at_rounding(moved, floor, trace_k, trace_ref) -> bool:
+    """Whether a Newton step that moves the balls by at most ``moved`` [m] is below the rounding ``floor`` [m]
+    of their positions, for a tangent of trace ``trace_k`` and a reference stiffness of trace ``trace_ref``.
+
+    A step damped by the reference stiffness (``trace_ref`` above 1000 traces of the tangent: 1e-3 of it is
+    added to the tangent) counts as long as the undamped step, by the ratio of the traces."""
+    if moved > floor or not trace_k > 0.0:
         return False
     damping = 1.0 + 1e-3 * trace_ref / trace_k if trace_ref > 1e3 * trace_k else 1.0
     return damping * moved <= floor

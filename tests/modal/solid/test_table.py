@@ -253,3 +253,29 @@ def test_the_solid_tables_modes_carry_the_balls_validity_warnings():
     tb = build_solid_table(ax, c, _settings())
     md = solid_table_modes(ax, c, solve_solid_table(ax, c, "milling", table=tb), table=tb)
     assert any("pressure" in w and "carriage" in w for w in md.warnings)
+
+
+@pytest.mark.parametrize("f", [1.0, 1e-6])
+def test_a_stiff_table_without_preload_approaches_the_rigid_table(f):
+    # without preload the carriages' balls are slack at the nominal position: the condensation's springs
+    # take the balls' reference stiffness there (lmguide.modal.solid.table._condensation_springs), and the
+    # iteration ends at the rounding of the ball positions at a tiny load (lmguide.assembly.rounding)
+    import copy
+    import tomllib
+
+    from lmguide.case import case_from_dict
+    from lmguide.parameters import case_path
+
+    data = tomllib.loads(case_path("axis_machine_table").read_text(encoding="utf-8"))
+    data["preload"]["interference"] = "0 um"
+    data["axis"]["load_cases"] = [{"name": "push", "forces": [{"point": "tool",
+                                                               "force": ["0 N", f"{0.3 * f} N", f"{-f} N"]}]}]
+    c = case_from_dict(copy.deepcopy(data))
+    ax = axis_from_case(c)
+    rig = solve_axis(ax, "push")
+    st = solve_solid_table(ax, c, "push", table=build_solid_table(ax, c, _settings(110e9 * 1e4)))
+    fz = np.array([k.fz_n for k in st.carriages])
+    fz_r = np.array([k.fz_n for k in rig.carriages])
+    assert np.abs(fz - fz_r).max() <= 1e-3 * np.abs(fz_r).max()
+    d, d_r = st.deflection_at("tool")[1:3], rig.deflection_at("tool")[1:3]
+    assert np.abs(d - d_r).max() <= 1e-3 * np.abs(d_r).max()

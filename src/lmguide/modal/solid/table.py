@@ -15,8 +15,8 @@ Gravity and inertia loads act on every brick (``M a``) and on each carriage's ma
 
 Statics. The table is linear and only the balls are not, so the table is condensed onto the
 carriages' motions. With ``K' = K + sum_c T_c^T W_c T_c`` (``W_c`` positive definite, here a carriage's
-ball stiffness at its nominal position, which makes ``K'`` positive definite; any such ``W`` gives the
-same result) the least energy of the table for given carriage motions ``Q = T u`` is
+ball stiffness at its nominal position, or without preload its balls' at a reference approach, which makes
+``K'`` positive definite: :func:`_condensation_springs`; any such ``W`` gives the same result) the least energy of the table for given carriage motions ``Q = T u`` is
 
     1/2 Q^T S Q - g^T Q,   S = F^-1 - W,   g = F^-1 T K'^-1 f,   F = T K'^-1 T^T
 
@@ -53,11 +53,13 @@ import numpy as np
 import scipy.sparse as sp
 
 from ...assembly import Axis, AxisStatics, lever_to_point
-from ...assembly.statics import _result, prepare, solve_axis
+from ...assembly.rounding import Stall, rounding_floor
+from ...assembly.statics import _result, judge_rounding, prepare, solve_axis
 from ...assembly.balls import reference_stiffness
 from ...assembly.elastic import condensed_stiffness, solve_elastic, tangent_blocks
 from ...case.sections.axis import unused_rail_fields
 from ...ballset.forces import ball_state, ball_tangents, potential_energy
+from ...ballset.newton import step_at_rounding
 from ...errors import CaseError, ConvergenceError, InputError
 from .assembly import assemble
 from .coupling import patch_nodes
@@ -426,6 +428,11 @@ def _balls(groups, Q, m, with_k=True):
     return R.ravel(), E, K
 
 
+def _ball_motion(groups, dQ) -> float:
+    """The largest motion [m] of any ball under the carriages' motions ``dQ`` (m, 6)."""
+    return max(float(np.max(np.abs(np.einsum("bij,bj->bi", G, dQ[car])), initial=0.0)) for _, G, car in groups)
+
+
 def _stacked_balls(axis: Axis, ab, S: np.ndarray):
     """The axis's balls with levers onto the carriages' stacked motions ``Q`` (6 m) and ``S`` in place of
     the drive: the condensed table takes the rigid table's place in the elastic-rail statics
@@ -448,6 +455,28 @@ def _drive_stiffness(axis: Axis, table: SolidTable):
     if axis.drive is None:
         return 0
     return axis.drive.stiffness_n_per_m * (table.drive.T @ table.drive)
+
+
+def _condensation_springs(axis: Axis, ab, groups, m: int) -> np.ndarray:
+    """The springs ``W_c`` (m, 6, 6) of the condensation (module doc): each carriage's ball tangent at its nominal
+    position, or, where that is far softer (below 1e-3 of its trace; no preload) than the carriage's balls at
+    the reference approach 1e-4 D along their nominal normals, that reference added; then a spring along x
+    (the balls give none) as stiff as the stiffer of y and z, and 1e-6 of the mean diagonal on every coordinate."""
+    _, _, W = _balls(groups, np.zeros((m, 6)), m)
+    K_ref = np.zeros((m, 6, 6))
+    for g in ab.groups:
+        car = ab.carriage[g.index]
+        D = axis.carriage_types[g.type_name].ball_diameter
+        k_ref = np.broadcast_to(1.5 * g.balls.coefficient * np.sqrt(1e-4 * D), (len(g.index),))
+        n0 = g.balls.normal0
+        T = k_ref[:, None, None] * (n0[:, :, None] * n0[:, None, :])
+        np.add.at(K_ref, car, np.einsum("bji,bjk,bkl->bil", g.lever, T, g.lever))
+    for j in range(m):
+        if np.trace(W[j]) < 1e-3 * np.trace(K_ref[j]):
+            W[j] = W[j] + K_ref[j]
+        W[j, 0, 0] += max(W[j, 1, 1], W[j, 2, 2])
+        W[j] += 1e-6 * np.trace(W[j]) / 6 * np.eye(6)
+    return W
 
 
 def _condense(axis: Axis, table: SolidTable, W: np.ndarray, gauge: np.ndarray | None) -> _Condensed:
@@ -557,12 +586,17 @@ class SolidTableStatics:
                 f"carriages, {self.n_dof} dof)")
 
 
-def _newton(groups, S, g, m, Q0, scale, tol, max_iter, runaway):
+def _newton(groups, S, g, m, Q0, scale, tol, max_iter, runaway, floor):
+    """Newton with energy backtracking on the carriages' motions ``Q`` (6 m) from ``Q0``; returns (Q, iterations,
+    imbalance, the carriages' ball tangents). It ends at an imbalance within ``tol`` of ``scale`` [N], or where
+    its steps no longer move any ball past ``floor`` [m], the rounding of the ball positions, or have stalled
+    there (:mod:`lmguide.assembly.rounding`; the caller judges what is left unbalanced)."""
     Q = np.array(Q0, float)
     R_b, E_b, Kc = _balls(groups, Q.reshape(m, 6), m)
     res = g - S @ Q + R_b
     energy = 0.5 * Q @ S @ Q - g @ Q + E_b
     tol_abs = tol * scale
+    stalled = Stall(floor)
     for it in range(1, max_iter + 1):
         nr = float(np.sqrt(res @ res))
         if nr <= tol_abs:
@@ -570,6 +604,9 @@ def _newton(groups, S, g, m, Q0, scale, tol, max_iter, runaway):
         A = S + sp.block_diag(list(Kc)).toarray()
         A.flat[:: len(A) + 1] += 1e-12 * np.trace(A) / len(A)
         step = np.linalg.solve(A, res)
+        moved = _ball_motion(groups, step.reshape(m, 6))
+        if step_at_rounding(moved, floor, float(np.trace(A)), 0.0) or stalled(nr, moved):
+            return Q, it - 1, nr, Kc
         slope = -res @ step
         t = 1.0
         while True:
@@ -610,17 +647,12 @@ def solve_solid_table(axis: Axis, case, load_case=None, *, table: SolidTable | N
     tell("condensation")
     m = len(axis.carriages)
     groups = _carriage_groups(rigid_ab)
-    _, _, K0 = _balls(groups, np.zeros((m, 6)), m)
-    Wc = K0.copy()
-    for j in range(m):
-        k = max(K0[j, 1, 1], K0[j, 2, 2])
-        Wc[j, 0, 0] += k
-        Wc[j] += 1e-6 * np.trace(K0[j]) / 6 * np.eye(6)
+    Wc = _condensation_springs(axis, rigid_ab, groups, m)
     gauge = None
     if axis.drive is None:
         z = np.zeros(6 * m)
         z[0::6] = 1.0 / m
-        gauge = _GAUGE * max(float(K0[:, 1, 1].max()), 1.0) * m * np.outer(z, z)
+        gauge = _GAUGE * max(float(Wc[:, 1, 1].max()), 1.0) * m * np.outer(z, z)
     cond = _condense(axis, tb, Wc, gauge)
     t_cond = time.perf_counter() - t0
     t0 = time.perf_counter()
@@ -647,8 +679,10 @@ def solve_solid_table(axis: Axis, case, load_case=None, *, table: SolidTable | N
     runaway = 10 * max(axis.carriage_types[gg.type_name].ball_diameter for gg in rigid_ab.groups)
     rs, r = rigid_ab.rails, None
     if rs is None:
-        Q_pre, _, _, _ = _newton(groups, cond.S, np.zeros(6 * m), m, np.zeros(6 * m), scale, tol, max_iter, runaway)
-        Q, it, res_norm, Kc = _newton(groups, cond.S, g, m, Q_pre, scale, tol, max_iter, runaway)
+        floor = rounding_floor(rigid_ab)
+        Q_pre, _, _, _ = _newton(groups, cond.S, np.zeros(6 * m), m, np.zeros(6 * m), scale, tol, max_iter, runaway,
+                                 floor)
+        Q, it, res_norm, Kc = _newton(groups, cond.S, g, m, Q_pre, scale, tol, max_iter, runaway, floor)
         _, _, Kc_n = _normal_tangents(groups, Q.reshape(m, 6), m)
         A = cond.S + sp.block_diag(list(Kc)).toarray()
         An = cond.S + sp.block_diag(list(Kc_n)).toarray()
@@ -690,6 +724,7 @@ def solve_solid_table(axis: Axis, case, load_case=None, *, table: SolidTable | N
     pre_fit = points["mass_centre"]["displacement"] - points["mass_centre"]["deflection"]
     st = dataclasses.replace(st, stiffness_matrix=Kmc, normal_stiffness_matrix=Kn, preload_displacement=pre_fit,
                              warnings=st.warnings + unused_rail_fields(case.sections.get("axis")))
+    st = judge_rounding(st, rigid_ab, tol)
     timings = dict(tb.timings_s)
     timings["condensation"] = t_cond
     timings["statics"] = time.perf_counter() - t0
