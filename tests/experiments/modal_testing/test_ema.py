@@ -38,3 +38,16 @@ def test_stabilization_has_every_order_and_marks_stable_poles(frf):
 def test_band_outside_the_frfs_is_refused(frf):
     with pytest.raises(InputError, match="band 5..900 Hz"):
         extract_modes(frf, 5, 900)
+
+
+def test_an_uneven_frequency_axis_built_in_python_is_refused(frf):
+    # LSCF models equally spaced lines; the file readers check their axes, and so does extract_modes for an FRF
+    # built from arrays: here one line dropped from the middle
+    from lmguide.errors import DataError
+    from lmguide.experiments.modal_testing.frf import make_frf
+
+    keep = np.ones(frf.freq_hz.size, dtype=bool)
+    keep[frf.freq_hz.size // 2] = False
+    uneven = make_frf(frf.freq_hz[keep], frf.h1[:, keep], frf.channels, frf.form, source="hand-made arrays")
+    with pytest.raises(DataError, match="hand-made arrays: frequency axis is not equally spaced.*missing or repeated"):
+        extract_modes(uneven, 5, 400, max_order=30)

@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import InputError, SolverError
+from .equal_grid import FREQUENCY_LINES, check_equal_spacing
 from .frf import FRF
 
 __all__ = ["ModalParameters", "Stabilization", "extract_modes"]
@@ -270,11 +271,15 @@ def extract_modes(frf: FRF, f_min_hz: float | None = None, f_max_hz: float | Non
     ------
     InputError
         Bad band or settings; no stable pole found; no stable pole near a requested frequency.
+    DataError
+        A frequency axis that is not equally spaced (LSCF's lines must be).
     """
     from .pole_selection import closest_stable, pole_table, stable_groups, unmatched_peaks
 
     H = frf.estimator(estimator)
     f_lo, f_hi = _check_band(frf, f_min_hz, f_max_hz)
+    # LSCF models equally spaced lines: an FRF built in Python (make_frf) is checked here as the readers check files
+    check_equal_spacing(frf.freq_hz, frf.source or "the FRFs", FREQUENCY_LINES, "freq_hz")
     if isinstance(max_order, bool) or not isinstance(max_order, (int, np.integer)) or max_order < 2:
         raise InputError(f"got {max_order!r}; max_order must be an integer >= 2", "max_order")
     if n_modes is not None and (isinstance(n_modes, bool) or not isinstance(n_modes, (int, np.integer))
