@@ -152,3 +152,45 @@ def test_with_the_meshed_body_given_to_body_no_warning_and_solid_below_rigid(off
     s = np.sort(solid.freq_hz[~np.asarray(solid.free)])[:5]
     r = np.sort(rigid.freq_hz[rigid.freq_hz > 1.0])[:5]
     assert (s <= r * (1 + 1e-9)).all(), (s, r)
+
+
+def test_the_meshed_table_is_compared_with_axis_table_by_hand():
+    # a 100 kg plate, 0.6 x 0.4 x 0.06 m: J = m (b^2 + c^2) / 12 about each axis (by hand, not lmguide's)
+    from lmguide.case.model import RigidBody
+    from lmguide.modal.solid.mass_check import table_mismatch_warnings
+
+    m, a, b, c = 100.0, 0.6, 0.4, 0.06
+    J = np.diag([m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12])
+    table = RigidBody(m, tuple(map(tuple, J)))
+    at = np.array([0.0, 0.0, 0.07])
+    assert table_mismatch_warnings(m, at, J, table, at) == []
+    # 30 mm along x: seen by the rotations about y and z, worst about y (radius of gyration sqrt(Jy / m) = 174 mm,
+    # 17 % > 5 %; about z 208 mm)
+    (centre,) = table_mismatch_warnings(m, at + [0.03, 0, 0], J, table, at)
+    r_y = np.sqrt(J[1, 1] / m)
+    assert f"x offset 30 mm is {100 * 0.03 / r_y:.0f} % of the table's radius of gyration about y" in centre
+    assert "mass_centre = [30 mm, 0 mm, 70 mm]" in centre
+    # along z, 3 mm: about x (r = 116 mm) 2.6 %, within the 5 % tolerance
+    assert table_mismatch_warnings(m, at + [0, 0, 0.003], J, table, at) == []
+    (mass,) = table_mismatch_warnings(1.01 * m, at, J * 1.01, table, at)  # 1 % > 0.5 %; inertia 1 % < 5 %
+    assert "weighs 101 kg but [axis.table] gives 100 kg" in mass
+    (inertia,) = table_mismatch_warnings(m, at, J * np.diag([1.0, 1.0, 1.2]), table, at)
+    assert "Jz differs by 20 %" in inertia
+
+
+def test_a_solid_table_of_another_density_than_its_boxes_is_warned_of():
+    # the shipped table's boxes are 7200 kg/m^3 ([axis.table]); a solid table of 7900 kg/m^3 weighs 9.7 % more
+    from lmguide.assembly import axis_from_case
+    from lmguide.case.model import Material
+    from lmguide.modal.solid.table import TableSettings, build_solid_table, solve_solid_table
+    from lmguide.parameters import get_case
+
+    c = get_case("axis_machine_table")
+    ax = axis_from_case(c)
+    same = build_solid_table(ax, c, TableSettings(0.04, Material("cast", 110e9, 0.26, 7200.0), 0.084, 0.048,
+                                                  point_radius_m=0.06))
+    assert not any("meshed table" in w for w in solve_solid_table(ax, c, "milling", table=same).statics.warnings)
+    heavy = build_solid_table(ax, c, TableSettings(0.04, Material("steel", 206e9, 0.3, 7900.0), 0.084, 0.048,
+                                                   point_radius_m=0.06))
+    warnings = solve_solid_table(ax, c, "milling", table=heavy).statics.warnings
+    assert any(f"({100 * (7900 / 7200 - 1):+.1f} %, tolerance 0.5 %)" in w for w in warnings)

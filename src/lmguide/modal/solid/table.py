@@ -67,7 +67,8 @@ from .eigen import factorize, lowest_modes, modes_to_compute
 from .geometry import Box
 from .mesh import boundary_faces, boxes_mesh, check_mesh, hex_volumes
 from .mesh_io import read_table_mesh
-from .projection import project_modes, rigid_body_basis
+from .mass_check import table_mismatch_warnings
+from .projection import mass_properties, project_modes, rigid_body_basis
 from .result import SolidModalResult
 from .settings import _length_unit
 from .size import DOF_BYTES, boxes_counts, node_count
@@ -723,7 +724,7 @@ def solve_solid_table(axis: Axis, case, load_case=None, *, table: SolidTable | N
     Kn[np.ix_(active, active)] = np.linalg.inv(points["mass_centre"]["normal_compliance"][np.ix_(active, active)])
     pre_fit = points["mass_centre"]["displacement"] - points["mass_centre"]["deflection"]
     st = dataclasses.replace(st, stiffness_matrix=Kmc, normal_stiffness_matrix=Kn, preload_displacement=pre_fit,
-                             warnings=st.warnings + unused_rail_fields(case.sections.get("axis")))
+                             warnings=st.warnings + unused_rail_fields(case.sections.get("axis")) + _body_check(axis, tb))
     st = judge_rounding(st, rigid_ab, tol)
     timings = dict(tb.timings_s)
     timings["condensation"] = t_cond
@@ -752,6 +753,14 @@ def _rails_text(axis) -> str:
     return ("rails " + ", ".join(repr(b) for b in beams) + " as beams on bolt springs on a rigid base (solved with the "
             "carriages' motions), the others rigid" if len(beams) < len(axis.rails) else
             "rails as beams on bolt springs on a rigid base, solved together with the carriages' motions")
+
+
+def _body_check(axis: Axis, tb: SolidTable) -> tuple[str, ...]:
+    """Where the meshed table differs from ``[axis.table]`` in mass, mass centre or inertia (:mod:`.mass_check`)."""
+    if axis.table is None:
+        return ()
+    mass, centre, inertia = mass_properties(tb.M, tb.xyz, tb.node_dofs)
+    return tuple(table_mismatch_warnings(mass, centre, inertia, axis.table, axis.table_centre_m))
 
 
 def _notes(axis, tb) -> tuple[str, ...]:
@@ -847,9 +856,6 @@ def solid_table_modes(axis: Axis, case, statics: SolidTableStatics | None = None
     timings = dict(st.timings_s)
     timings["solution"] = time.perf_counter() - t0
     warnings = cut + list(st.statics.warnings)  # and the balls' soft validity limits, carriage by carriage
-    if axis.table is not None and abs(tb.mass_kg / axis.table.mass - 1) > 0.005:
-        warnings.append(f"the meshed table weighs {tb.mass_kg:.4g} kg but [axis.table] gives {axis.table.mass:.4g} kg "
-                        f"({100 * (tb.mass_kg / axis.table.mass - 1):+.1f} %): the solid and rigid tables differ in mass")
     mesh = tb.mesh
     corner = np.zeros((mesh.n_nodes, 3, phi.shape[1]))
     corner[:] = phi[tb.node_dofs[:mesh.n_nodes]]
