@@ -14,7 +14,8 @@ def test_refusal_starts_above_the_unresolved_share_and_only_at_rounding():
     scale = 2.0
     refuse_unresolved(0.99 * UNRESOLVED * scale, 1e-12 * scale, scale, "(Fz 1 N)", 1e-18)  # accepted
     refuse_unresolved(0.5, 1.0, scale, "(Fz 1 N)", 1e-18)  # within its tolerance: not at rounding
-    with pytest.raises(ConvergenceError, match=r"too small to resolve.*at most 0.0001 is accepted.*preload.interference"):
+    with pytest.raises(ConvergenceError,
+                       match=r"too small to resolve.*at most 0.0001 is accepted.*preload.interference"):
         refuse_unresolved(1.01 * UNRESOLVED * scale, 1e-12 * scale, scale, "(Fz 1 N)", 1e-18)
 
 

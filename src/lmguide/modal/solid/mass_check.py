@@ -117,7 +117,8 @@ _TABLE_EFFECT = ("the solid and rigid tables then differ as bodies, not only in 
 
 
 def table_mismatch_warnings(mass_kg: float, centre_m, inertia_kg_m2, table, table_centre_m,
-                            tolerance: float = BODY_TOLERANCE, mass_tolerance: float = TABLE_MASS_TOLERANCE) -> list[str]:
+                            tolerance: float = BODY_TOLERANCE,
+                            mass_tolerance: float = TABLE_MASS_TOLERANCE) -> list[str]:
     """Warnings where the meshed table differs from the case's ``[axis.table]`` (``table``, its mass centre at
     ``table_centre_m`` in the axis frame) beyond ``tolerance`` (its mass beyond ``mass_tolerance``), on the scaled
     differences of the module docstring.
@@ -137,9 +138,10 @@ def table_mismatch_warnings(mass_kg: float, centre_m, inertia_kg_m2, table, tabl
                    f"({100 * mass_rel:+.1f} %, tolerance {100 * mass_tolerance:g} %): {_TABLE_EFFECT}")
     if e > tolerance:
         fmt = (lambda v: ", ".join(f"{x * 1e3:.4g} mm" for x in v))
+        given = fmt(np.asarray(table_centre_m, dtype=float))
         out.append(f"the meshed table's mass centre lies at ({fmt(at)}) in the axis frame, where [axis.table] puts it "
-                   f"at ({fmt(np.asarray(table_centre_m, dtype=float))}): its {_AXES[j]} offset {abs(c[j]) * 1e3:.3g} mm "
-                   f"is {100 * e:.0f} % of the table's radius of gyration about {_AXES[k]} ({gyration[k] * 1e3:.3g} mm; "
+                   f"at ({given}): its {_AXES[j]} offset {abs(c[j]) * 1e3:.3g} mm is {100 * e:.0f} % of the table's "
+                   f"radius of gyration about {_AXES[k]} ({gyration[k] * 1e3:.3g} mm; "
                    f"tolerance {100 * tolerance:g} %): {_TABLE_EFFECT} (to compare like with like, give [axis.table] "
                    f"mass_centre = [{fmt(at)}], or boxes that match it)")
     if rel > tolerance:

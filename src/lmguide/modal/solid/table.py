@@ -16,7 +16,8 @@ Gravity and inertia loads act on every brick (``M a``) and on each carriage's ma
 Statics. The table is linear and only the balls are not, so the table is condensed onto the
 carriages' motions. With ``K' = K + sum_c T_c^T W_c T_c`` (``W_c`` positive definite, here a carriage's
 ball stiffness at its nominal position, or without preload its balls' at a reference approach, which makes
-``K'`` positive definite: :func:`_condensation_springs`; any such ``W`` gives the same result) the least energy of the table for given carriage motions ``Q = T u`` is
+``K'`` positive definite: :func:`_condensation_springs`; any such ``W`` gives the same result) the least
+energy of the table for given carriage motions ``Q = T u`` is
 
     1/2 Q^T S Q - g^T Q,   S = F^-1 - W,   g = F^-1 T K'^-1 f,   F = T K'^-1 T^T
 
@@ -724,7 +725,8 @@ def solve_solid_table(axis: Axis, case, load_case=None, *, table: SolidTable | N
     Kn[np.ix_(active, active)] = np.linalg.inv(points["mass_centre"]["normal_compliance"][np.ix_(active, active)])
     pre_fit = points["mass_centre"]["displacement"] - points["mass_centre"]["deflection"]
     st = dataclasses.replace(st, stiffness_matrix=Kmc, normal_stiffness_matrix=Kn, preload_displacement=pre_fit,
-                             warnings=st.warnings + unused_rail_fields(case.sections.get("axis")) + _body_check(axis, tb))
+                             warnings=(st.warnings + unused_rail_fields(case.sections.get("axis"))
+                                       + _body_check(axis, tb)))
     st = judge_rounding(st, rigid_ab, tol)
     timings = dict(tb.timings_s)
     timings["condensation"] = t_cond
