@@ -343,7 +343,10 @@ def virtual_test(
         safe_output_path(plot, force, "--plot")
     from ..experiments.modal_testing.modal_model import modal_model
 
+    from ..ballset import solve_equilibrium
+
     modal = modal_model(solve(c))
+    balls = solve_equilibrium(c).balls  # the equilibrium the modes are taken at: the sweep's linear range
     with options_for_fields({"sweep.f_stop_hz": stop_option,
                              "sweep.rate_hz_per_s": "--rate" if rate is not None else "test.sweep_rate"}):
         # run_virtual_test checks the band as well; here its refusal comes before the progress bar, whose
@@ -352,7 +355,8 @@ def virtual_test(
     with Progress(console=err_console, transient=True, disable=not err_console.is_interactive) as prog:
         task = prog.add_task("virtual test", total=1.0)
         res = run_virtual_test(modal, c.body.mass_matrix, setup, dirs, friction=fr, noise_fraction=noise,
-                               progress=lambda msg, f: prog.update(task, completed=f, description=msg))
+                               progress=lambda msg, f: prog.update(task, completed=f, description=msg),
+                               balls=balls, row_names=tuple(r.name for r in c.rows))
         shift = None
         if force_levels:
             prog.update(task, description="first mode vs force level")
@@ -409,6 +413,8 @@ def virtual_test(
     console.print(_SYNTH)
     for n in res.notes:
         console.print(f"  - {escape(n)}")
+    for w in res.warnings:
+        err_console.print(f"[yellow]warning:[/] {escape(w)}")
     for d in res.directions:
         for p in d.modes.unmatched:
             console.print(f"[yellow]shaker {d.direction}: peak without a mode[/] at {p.freq_hz:.4g} Hz: {p.reason}")

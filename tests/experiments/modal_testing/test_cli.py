@@ -58,6 +58,13 @@ def test_virtual_test_json(tmp_path, capsys):
     table = data["table_hz"]
     for name in ("bouncing", "pitching"):
         assert table[name]["z"] == pytest.approx(data["model_freq_hz"][name], rel=5e-3)
+    assert data["warnings"] == []  # 1 N in z keeps the balls in their linear range (10 % of their approach)
+
+
+def test_virtual_test_warns_of_a_force_that_lifts_the_balls_off(capsys):
+    assert run(["virtual-test", "yi2007", "--directions", "y", "--rate", "160", "--force-n", "10"]) == 0
+    err = capsys.readouterr().err
+    assert "warning: shaker y: at the rolling mode" in err and "lifts off every cycle" in err
 
 
 def test_calibrate_json_reports_before_and_after(capsys):

@@ -259,3 +259,55 @@ def test_a_sweep_that_crosses_no_mode_is_refused_before_simulating(case, monkeyp
     assert exc.value.field == "sweep.f_stop_hz"
     least = float(str(exc.value).split("at least ")[1].split(" Hz")[0])
     assert least >= lowest * (1 + 2 * setup.damping_ratio)
+
+
+def _probe(point, axis):
+    """One 'ball' at ``point`` with its normal along ``axis`` (1 y, 2 z) and a 1 m approach: its resonant motion
+    is the point's displacement amplitude along that axis."""
+    from lmguide.ballset import BallLoads
+
+    n = np.zeros((1, 3))
+    n[0, axis] = 1.0
+    one = np.ones(1)
+    return BallLoads(position_m=np.asarray(point, dtype=float)[None, :], row=np.zeros(1, dtype=int), normal=n,
+                     contact_angle_rad=0 * one, contact_angle_change_rad=0 * one, deflection_m=one, load_n=one,
+                     stiffness_n_per_m=one, tangent_n_per_m=np.zeros((1, 3, 3)), in_contact=one > 0)
+
+
+def test_resonant_ball_motion_is_the_simulated_tests_displacement_at_resonance(case):
+    # the closed form (phi . Q) F / (2 zeta omega^2) of one mode against the simulated sweep's FRF: the corner
+    # accelerance's peak at the rolling mode over omega^2, from a 5 Hz/s sweep (the paper's rate) through it
+    from lmguide.experiments.modal_testing.modal_model import ModalModel, modal_model
+    from lmguide.experiments.modal_testing.virtual import resonant_ball_motion
+
+    modal = modal_model(rigid_modes(case))
+    k = modal.mode_names.index("rolling")
+    rolling = ModalModel(modal.freq_hz[[k]], modal.shapes[:, [k]], ("rolling",), "")
+    setup = setup_from_case(case, sweep=SweptSine(1.0, 100.0, 200.0, 5.0))
+    frf = run_virtual_test(modal, case.body.mass_matrix, setup, ("y",), f_min_hz=100.0).directions[0].frf
+    near = np.abs(frf.freq_hz - modal.freq_hz[k]) < 3.0
+    for ch, axis in (("c1_y", 1), ("c3_z", 2)):
+        i = frf.channels.index(ch)
+        j = int(np.argmax(np.abs(frf.h1[i, near])))
+        peak = np.abs(frf.h1[i, near][j]) * setup.sweep.force_n / (2 * np.pi * frf.freq_hz[near][j]) ** 2
+        moved = resonant_ball_motion(rolling, _probe(setup.sensors[ch[:2]], axis), setup, "y")[3]
+        # measured 1.0 %: the 0.21 Hz lines sample the 5.8 Hz wide peak beside its top, and the other modes add
+        assert peak == pytest.approx(moved, rel=0.03)
+
+
+def test_a_force_past_the_linear_range_is_warned_of(case):
+    from lmguide.ballset import solve_equilibrium
+    from lmguide.experiments.modal_testing.modal_model import modal_model
+    from lmguide.experiments.modal_testing.virtual import LINEAR_RANGE, linear_range_warnings, resonant_ball_motion
+
+    modal = modal_model(rigid_modes(case))
+    balls = solve_equilibrium(case).balls
+    rows = tuple(r.name for r in case.rows)
+    ratio = {F: resonant_ball_motion(modal, balls, setup_from_case(case, force_n=F), "y")[0] for F in (0.1, 1.0)}
+    assert ratio[1.0] == pytest.approx(10 * ratio[0.1], rel=1e-12)  # linear in the force
+    assert ratio[0.1] < LINEAR_RANGE < ratio[1.0] < 1.0
+    assert linear_range_warnings(modal, balls, setup_from_case(case, force_n=0.1), ("y",), rows) == ()
+    (partly,) = linear_range_warnings(modal, balls, setup_from_case(case, force_n=1.0), ("x", "y"), rows)
+    assert partly.startswith("shaker y: at the rolling mode") and "Hertz stiffness" in partly and "row 'upper" in partly
+    (off,) = linear_range_warnings(modal, balls, setup_from_case(case, force_n=10.0), ("y",), rows)
+    assert "lifts off every cycle" in off and "--force-n" in off

@@ -30,7 +30,8 @@ from .records import Records, make_records
 from .setup import DIRECTIONS, TestSetup, estimate_virtual_test
 from .shape_naming import MeasuredModeName, channel_matrix, name_measured_mode
 
-__all__ = ["simulate_test", "simulate_tests", "run_virtual_test", "check_virtual_test", "check_sweep_band", "first_mode_vs_force", "VirtualTestResult", "DirectionResult"]
+__all__ = ["simulate_test", "simulate_tests", "run_virtual_test", "check_virtual_test", "check_sweep_band", "first_mode_vs_force",
+           "VirtualTestResult", "DirectionResult", "resonant_ball_motion", "linear_range_warnings", "LINEAR_RANGE"]
 
 _AXIS = {"x": np.array([1.0, 0, 0]), "y": np.array([0, 1.0, 0]), "z": np.array([0, 0, 1.0])}
 
@@ -257,6 +258,9 @@ class VirtualTestResult:
         Name of the x friction model, or ``"linear stand-in"``.
     synthetic
         Always True: these are simulated, not measured, records.
+    warnings
+        Where the sweep's force drives the balls out of the linear range the test assumes
+        (:func:`linear_range_warnings`).
     """
 
     directions: tuple[DirectionResult, ...]
@@ -265,6 +269,7 @@ class VirtualTestResult:
     friction: str
     notes: tuple[str, ...] = field(default_factory=tuple)
     synthetic: bool = True
+    warnings: tuple[str, ...] = field(default_factory=tuple)
 
     def table(self, min_rigidity: float = 0.9) -> dict:
         """``{mode name: {direction: freq_hz}}`` of the named modes (rigid-enough shapes only)."""
@@ -289,7 +294,7 @@ class VirtualTestResult:
     def to_dict(self) -> dict:
         return {"synthetic": True, "friction": self.friction, "table_hz": self.table(),
                 "model_freq_hz": self.model_freq_hz, "directions": [d.to_dict() for d in self.directions],
-                "setup": self.setup.to_dict(), "notes": list(self.notes)}
+                "setup": self.setup.to_dict(), "notes": list(self.notes), "warnings": list(self.warnings)}
 
     def plot(self, **kwargs):
         """Corner FRFs of every direction, like the paper's Fig. 3 (:mod:`lmguide.plotting.modal_testing`)."""
@@ -394,7 +399,7 @@ def _frfs(modal, mass, setup, directions, friction, resolution_hz, noise_fractio
 
 def run_virtual_test(modal, mass_matrix, setup: TestSetup, directions=DIRECTIONS, *, friction=None,
                      resolution_hz: float = RESOLUTION_HZ, f_min_hz: float = F_MIN_HZ, max_order: int = MAX_ORDER,
-                     noise_fraction: float = 0.0, progress=None) -> VirtualTestResult:
+                     noise_fraction: float = 0.0, progress=None, balls=None, row_names=()) -> VirtualTestResult:
     """Run the virtual modal test on ``modal`` and process it like measured data.
 
     Parameters
@@ -413,6 +418,10 @@ def run_virtual_test(modal, mass_matrix, setup: TestSetup, directions=DIRECTIONS
         FRF line spacing, lowest frequency analysed, LSCF order (see :func:`extract_modes`).
     progress
         Optional callable ``progress(message, fraction)``.
+    balls, row_names
+        The :class:`~lmguide.ballset.BallLoads` of the equilibrium the modes are taken at, and the rows' names:
+        where given, the result warns of a force that drives the balls out of the linear range
+        (:func:`linear_range_warnings`).
     """
     check_virtual_test(setup, len(directions))
     check_sweep_band(modal, setup, directions, friction=friction, resolution_hz=resolution_hz, f_min_hz=f_min_hz,
@@ -455,7 +464,84 @@ def run_virtual_test(modal, mass_matrix, setup: TestSetup, directions=DIRECTIONS
         model_f = {"translation": float("nan")} | model_f
         notes += (f"x: friction model {fr} (nonlinear, no model frequency); the translation mode is "
                   "identified only where its damping ratio is below the extraction's limit (0.3)",)
-    return VirtualTestResult(tuple(out), model_f, setup, fr, notes)
+    warnings = () if balls is None else linear_range_warnings(modal, balls, setup, directions, row_names)
+    return VirtualTestResult(tuple(out), model_f, setup, fr, notes, warnings=warnings)
+
+
+#: Share of a ball's approach that the sweep's steady resonance may change it by before the virtual test warns
+#: (assumed: the ball's Hertz stiffness, which goes as the square root of its approach, then changes by up to 11 %
+#: over a cycle, which the linear modal model of the test leaves out).
+LINEAR_RANGE = 0.2
+
+
+def resonant_ball_motion(modal, balls, setup: TestSetup, direction: str):
+    """``(ratio, ball, mode, motion [m])`` of the ball whose approach the sweep's steady resonance in shaker
+    ``direction`` changes most, relative to its static approach; None where no mode lies in the band or no
+    ball is loaded.
+
+    Each mode ``k`` in the sweep's band responds at its resonance with the steady amplitude
+    ``q_k = |phi_k . Q| F / (2 zeta omega_k^2)`` (mass-normalised shapes, ``Q`` the shaker's unit generalized
+    force, ``F`` the sweep's amplitude, ``zeta`` the set-up's damping ratio): an upper bound of what a sweep
+    reaches. A ball at ``p`` with contact normal ``n`` then moves along its normal by ``|n . (t + theta x p)| q_k``
+    for the mode's translation ``t`` and rotation ``theta`` at the mass centre.
+
+    Parameters
+    ----------
+    modal : the modes (``freq_hz``, ``shapes`` (6, m) mass-normalised at the mass centre)
+    balls : the :class:`~lmguide.ballset.BallLoads` of the equilibrium the modes are taken at
+    """
+    shapes = np.asarray(modal.shapes, dtype=float)
+    omega = 2 * np.pi * np.asarray(modal.freq_hz, dtype=float)
+    sw = setup.sweep
+    lo, hi = sorted((sw.f_start_hz, sw.f_stop_hz))
+    band = np.flatnonzero((omega > 0) & (omega >= 2 * np.pi * lo) & (omega <= 2 * np.pi * hi))
+    loaded = np.flatnonzero(np.asarray(balls.in_contact) & (np.asarray(balls.deflection_m) > 0))
+    if band.size == 0 or loaded.size == 0 or not setup.damping_ratio > 0:
+        return None
+    pos = np.asarray(balls.position_m, dtype=float)[loaded]
+    n = np.asarray(balls.normal, dtype=float)[loaded]
+    approach = np.asarray(balls.deflection_m, dtype=float)[loaded]
+    Q = np.concatenate([_AXIS[direction], np.cross(np.asarray(setup.excitation[direction], dtype=float),
+                                                   _AXIS[direction])])
+    worst = None
+    for k in band:
+        q = abs(shapes[:, k] @ Q) * sw.force_n / (2 * setup.damping_ratio * omega[k] ** 2)
+        moved = np.abs(np.einsum("ij,ij->i", n, shapes[:3, k][None, :] + np.cross(shapes[3:, k][None, :], pos))) * q
+        r = moved / approach
+        i = int(np.argmax(r))
+        if worst is None or r[i] > worst[0]:
+            worst = (float(r[i]), int(loaded[i]), int(k), float(moved[i]))
+    return worst
+
+
+def linear_range_warnings(modal, balls, setup: TestSetup, directions=DIRECTIONS, row_names=()) -> tuple[str, ...]:
+    """Where the sweep's force drives a ball's approach past :data:`LINEAR_RANGE` of its static approach
+    (:func:`resonant_ball_motion`), one warning per shaker direction, naming its worst ball's row and mode.
+    x is left out (the balls carry no x force)."""
+    names = getattr(modal, "mode_names", None) or [f"mode {k + 1}" for k in range(len(modal.freq_hz))]
+    force = setup.sweep.force_n
+    out = []
+    for d in directions:
+        worst = None if d == "x" else resonant_ball_motion(modal, balls, setup, d)
+        if worst is None or worst[0] <= LINEAR_RANGE:
+            continue
+        r, b, k, moved = worst
+        row = int(np.asarray(balls.row)[b])
+        where = f"row {row_names[row]!r}" if row < len(row_names) else f"ball {b}"
+        approach = float(np.asarray(balls.deflection_m)[b])
+        what = (f"shaker {d}: at the {names[k]} mode ({float(modal.freq_hz[k]):.4g} Hz) the {force:g} N sweep moves a "
+                f"ball of {where} by up to {moved * 1e6:.3g} um along its contact normal (steady resonance, damping "
+                f"ratio {setup.damping_ratio:g}), {100 * r:.3g} % of its {approach * 1e6:.3g} um approach at the "
+                "equilibrium: ")
+        if r >= 1.0:
+            what += ("the ball lifts off every cycle, so the test is far from the linear model it simulates; lower the "
+                     "force (--force-n, [test] force)")
+        else:
+            what += (f"its Hertz stiffness (as the square root of the approach) changes by up to "
+                     f"{100 * (1 - np.sqrt(1 - r)):.0f} % over a cycle, which the linear model leaves out; lower the "
+                     "force (--force-n, [test] force) for a test in its linear range")
+        out.append(what)
+    return tuple(out)
 
 
 def check_force_level_sweep(setup: TestSetup, f_max_hz: float = 200.0, resolution_hz: float = 0.5) -> None:
