@@ -94,3 +94,11 @@ def test_stall_counts_only_small_steps_that_do_not_halve_the_imbalance():
     s = Stall(1e-18)
     seen = [s(1.0, 1e-16) for _ in range(STALL_ITERATIONS + 1)]
     assert seen == [False] * STALL_ITERATIONS + [True]
+
+
+def test_a_round_off_push_along_x_without_a_drive_is_said_to_be_left_out():
+    # x is free without a drive: an Fx within 1e-9 of the load is taken as round-off and left out, in words
+    axis = _axis(interference="5 um")
+    st = solve_axis_load(axis, np.array([1e-7, 0, -500.0, 0, 0, 0]))
+    assert any("Fx (1e-07 N) is left out" in w for w in st.warnings)
+    assert not any("left out" in w for w in solve_axis_load(axis, np.array([0, 0, -500.0, 0, 0, 0])).warnings)

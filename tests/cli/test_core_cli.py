@@ -50,6 +50,8 @@ def test_modal_and_equilibrium_json(capsys, tmp_path):
     assert any(not b["in_contact"] for b in e["balls"])  # an upper row lifts off
     assert len(e["stiffness_matrix"]) == 6
     assert len(e["loaded_modes"]["modes"]) == 5
+    # the load solved for: --fz and --mx replace those components, the case's others stay (yi2007 gives none)
+    assert e["load"] == {"fy": 0.0, "fz": -800.0, "mx": 15.0, "my": 0.0, "mz": 0.0}
 
 
 def test_plot_is_written_and_not_overwritten(capsys, tmp_path):

@@ -309,6 +309,11 @@ def solve_axis_load(axis: Axis, f_ext, *, balls: AxisBalls | None = None, name: 
     if axis.drive is None and abs(f_ext[0]) > 1e-9 * max(np.abs(f_ext).max(), 1.0):
         raise InputError(f"the load ({_load_text(f_ext)}) pushes the table along x ({f_ext[0]:.6g} N) but x is free: "
                          "give [axis.drive] (the feed drive's axial stiffness) to carry it", "axis.drive")
+    dropped = ()
+    if axis.drive is None and f_ext[0] != 0.0:
+        dropped = (f"the load's Fx ({f_ext[0]:.3g} N) is left out: x is free without a drive, and a push along x "
+                   f"within 1e-9 of the load's largest component (or of 1 N) is taken as round-off; give "
+                   "[axis.drive] to carry it",)
     _refuse_past_limits(axis, ab, f_ext)
     start = ab.preload_displacement if u0 is None else u0
     if ab.rails is not None:
@@ -320,7 +325,8 @@ def solve_axis_load(axis: Axis, f_ext, *, balls: AxisBalls | None = None, name: 
     else:
         u, it, res_norm = _newton(axis, ab, f_ext, start, tol, max_iter)
         st = _result(axis, ab, u, f_ext, name, it, res_norm)
-    return judge_rounding(st, ab, tol)
+    st = judge_rounding(st, ab, tol)
+    return dataclasses.replace(st, warnings=st.warnings + dropped) if dropped else st
 
 
 def judge_rounding(st: AxisStatics, ab: AxisBalls, tol: float) -> AxisStatics:

@@ -25,6 +25,7 @@ from ..budget import check_estimate
 from .layout import BallSet, ball_set, estimate_equilibrium
 from .load_bound import least_ball_load, refuse_past_hard_limits
 from .support import DIRECTION_WORDS, MechanismError, _dominant, _scale, check_row_set, direction_text, \
+    pulled_off_every_ball, unopposed_direction, \
     unsupported_directions
 
 __all__ = ["BallLoads", "Equilibrium", "solve_equilibrium", "most_loaded_ball_warnings", "ELASTIC_DOFS", "DOF_NAMES"]
@@ -112,6 +113,8 @@ class Equilibrium:
         b = self.balls
         return {
             "case": self.case_name,
+            "load": dict(zip(("fy", "fz", "mx", "my", "mz"), self.load.vector[1:].tolist())),
+            "load_units": {"fy": "N", "fz": "N", "mx": "N m", "my": "N m", "mz": "N m"},
             "displacement": dict(zip(DOF_NAMES, self.displacement.tolist())),
             "displacement_units": {"x": "m", "y": "m", "z": "m", "rx": "rad", "ry": "rad", "rz": "rad"},
             "stiffness_matrix": self.stiffness_matrix.tolist(),
@@ -258,7 +261,15 @@ def solve_equilibrium(case: Case, load: ExternalLoad | None = None, *, balls: Ba
         balls = ball_set(case)
     G = balls.lever()
     f_ext = load.vector
-    check_row_set(balls, f_ext)
+    openings = check_row_set(balls, f_ext)
+    lone = unopposed_direction(balls, openings)  # rows that push against each other carry every load direction
+    away = None if lone is None else pulled_off_every_ball(balls, f_ext, openings)
+    if away is not None:
+        raise ConvergenceError(
+            f"the load {_load_text(load)} lifts off every ball that could carry it: moving the block along "
+            f"{direction_text(away)} opens every ball's gap while the load pulls it that way, so the block has no "
+            "equilibrium at any preload (the balls only push); reverse the load, or add rows that push from the "
+            "other side")
     if balls.contacts is not None:
         refuse_past_hard_limits((balls.contacts,), least_ball_load(balls.position_m, f_ext[1:]), balls.n,
                                 lambda: _load_text(load))
@@ -313,6 +324,12 @@ def solve_equilibrium(case: Case, load: ExternalLoad | None = None, *, balls: Ba
     if balls.contacts is not None:
         warnings = warnings + most_loaded_ball_warnings(case, balls.contacts, p, balls.row)
     warnings = row_span_warnings(case) + warnings
+    if np.max(balls.interference_m) > 0 and lone is not None:
+        warnings = warnings + (
+            f"no rows push against each other (moving the block along {direction_text(lone)} lifts it off every "
+            f"ball): the interference of up to {np.max(balls.interference_m) * 1e6:.4g} um preloads nothing; "
+            "without a load the block would rise off the balls, and under this load they carry the load "
+            "alone (no preload force is defined; an O or X arrangement of opposed rows is needed for one)",)
     warnings = warnings + dwarfed_load_warnings(res_norm, scale, float(np.abs(f_ext).max()))
     T3 = np.zeros((balls.n, 3, 3))
     T3[:, 1:, 1:] = T2

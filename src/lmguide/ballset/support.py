@@ -13,9 +13,12 @@ the preload and load:
 - **the block can leave every ball**: a direction with ``g_i > 0`` for every ball in which the
   external load does no work (all rows pushing the block up, with no load pressing it down). Found by
   the linear programme ``max t  s.t.  g_i(q) >= t,  F . q = 0,  |q_j| <= 1`` (scipy's HiGHS): ``t > 0``
-  means such a direction exists. (A load that pulls the block off every ball is left to the
-  equilibrium solve, which reports it.) Where positive ball weights balance the openings (Gordan's
+  means such a direction exists. Where positive ball weights balance the openings (Gordan's
   alternative, :func:`_held_by_weights`) no such direction exists, and the programme is not run.
+- a load that pulls the block off every ball (:func:`pulled_off_every_ball`, Farkas' lemma): the balls
+  can carry no load outside the cone of their pushes, whatever the load's size and the preload; the
+  equilibrium solve reports it before iterating (a tiny such load would otherwise creep away from the balls
+  by tiny steps).
 
 Rotations are scaled by the rms distance ``L`` of the balls from the mass centre so that the five
 coordinates compare (``L rx`` is a length; a moment ``M`` enters as ``M / L``).
@@ -32,7 +35,9 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["MechanismError", "check_row_set", "unsupported_directions", "direction_text", "FREE_STIFFNESS_RATIO"]
+__all__ = ["MechanismError", "check_row_set", "pulled_off_every_ball", "unopposed_direction", "unsupported_directions",
+           "direction_text",
+           "FREE_STIFFNESS_RATIO"]
 
 #: Names of the five elastic coordinates in words.
 DIRECTION_WORDS = {"y": "y (lateral)", "z": "z (vertical)", "rx": "rx (rolling, about the rail axis)",
@@ -94,10 +99,11 @@ def _row_ends(balls):
                    interference_m=balls.interference_m[keep], row=balls.row[keep])
 
 
-def check_row_set(balls, load_vector) -> None:
+def check_row_set(balls, load_vector) -> np.ndarray:
     """Raise :class:`MechanismError` if the balls cannot hold the block under ``load_vector`` (6, SI).
 
-    See the module docstring for the two tests.
+    See the module docstring for the two tests. Returns the gap openings ``g`` (rows over y, z, L rx, L ry, L rz)
+    of the rows' end balls, for :func:`unopposed_direction` and :func:`pulled_off_every_ball`.
     """
     n_balls, L = balls.n, _scale(balls)
     balls = _row_ends(balls)
@@ -119,7 +125,7 @@ def check_row_set(balls, load_vector) -> None:
     if np.any(f):  # only the load's direction counts: scaled by a power of two (exact) so that no square overflows
         f = np.ldexp(f, -int(np.frexp(np.abs(f).max())[1]))
     if _held_by_weights(g, f):
-        return
+        return g
     fn = float(np.linalg.norm(f))
     res = _off_every_ball(g, f)
     if res.status == 0 and -res.fun > 1e-9:
@@ -132,6 +138,59 @@ def check_row_set(balls, load_vector) -> None:
             f"({'; '.join(DIRECTION_WORDS[n] for n in names)}) lifts it off every ball, and the load does "
             "not press it back; the balls only push, so rows must push from opposite sides (or a load must "
             "press the block onto them)", names)
+    return g
+
+
+def pulled_off_every_ball(balls, load_vector, g=None):
+    """The direction (a 5-vector over y, z, L rx, L ry, L rz) along which the load ``load_vector`` (6, SI) pulls
+    the block off every ball, or None where the balls can carry it (``g``: :func:`check_row_set`'s openings).
+
+    Farkas' lemma on the balls' pushes: the load is carried (``F = -sum lambda_i g_i`` with ``lambda_i >= 0``,
+    each ball pushing along its gap's opening) unless a motion ``q`` opens or keeps every gap, ``g_i q >= 0``,
+    while the load does work along it, ``F . q > 0``; then no preload holds the block (the balls only push).
+    Rows that push against each other (:func:`unopposed_direction` None) carry every load direction, so the
+    test runs only where they do not: a non-negative least-squares fit of ``F`` (Lawson and Hanson 1974), and
+    where it fails the linear programme ``max F . q  s.t.  g_i q >= 0, |q_j| <= 1`` (HiGHS) for the direction."""
+    f = np.asarray(load_vector, dtype=float)[1:].copy()
+    if not np.any(f):
+        return None
+    L = _scale(balls)
+    g = _opening_matrix(_row_ends(balls), L) if g is None else g
+    if unopposed_direction(balls, g) is None:
+        return None
+    from scipy.optimize import linprog, nnls
+
+    f[2:] /= L
+    f = np.ldexp(f, -int(np.frexp(np.abs(f).max())[1]))  # only the direction counts (exact scaling)
+    _, resid = nnls(-g.T, f, maxiter=50 * g.shape[0])
+    fn = float(np.linalg.norm(f))
+    if resid <= 1e-9 * fn:
+        return None
+    if np.all(g @ f >= -1e-12 * fn * np.abs(g).max()):  # the load's own direction, where it opens every gap
+        return f / fn
+    res = linprog(-f / fn, A_ub=-g, b_ub=np.zeros(g.shape[0]), bounds=[(-1, 1)] * 5, method="highs")
+    if res.status != 0 or -res.fun <= 1e-9:
+        return None
+    return res.x
+
+
+def unopposed_direction(balls, g=None):
+    """A direction (5-vector over y, z, L rx, L ry, L rz) that opens every ball's gap, or None where the rows push
+    against each other: with none, an interference preloads nothing (no ball pushes back against another), and
+    without a load the block would rise off the balls. Gordan's alternative (:func:`_held_by_weights` first, the
+    linear programme of :func:`_off_every_ball` without a load only where it finds no proof); ``g``:
+    :func:`check_row_set`'s openings."""
+    g = _opening_matrix(_row_ends(balls), _scale(balls)) if g is None else g
+    zero = np.zeros(5)
+    if _held_by_weights(g, zero):
+        return None
+    for e in np.vstack([np.eye(5), -np.eye(5)]):  # a single coordinate, where one does it, reads best
+        if np.all(g @ e > 1e-9 * np.abs(g).max()):
+            return e
+    res = _off_every_ball(g, zero)
+    if res.status == 0 and -res.fun > 1e-9:
+        return res.x[:5]
+    return None
 
 
 def _off_every_ball(g, f):

@@ -319,7 +319,8 @@ def _num_or_str(v: str):
 
 def equilibrium(
     case: str = typer.Argument(..., help=CASE_HELP),
-    fy: Optional[str] = typer.Option(None, "--fy", help="Lateral force, e.g. '100 N' (replaces the case's)."),
+    fy: Optional[str] = typer.Option(None, "--fy", help="Lateral force, e.g. '100 N'. Each of --fy..--mz replaces "
+                                     "that component of the case's load; the others stay as the case gives them."),
     fz: Optional[str] = typer.Option(None, "--fz", help="Vertical force, e.g. '-500 N' (down)."),
     mx: Optional[str] = typer.Option(None, "--mx", help="Rolling moment, e.g. '5 N*m'."),
     my: Optional[str] = typer.Option(None, "--my", help="Pitching moment [N m]."),

@@ -1,0 +1,59 @@
+"""Loads that pull the block off every ball, and rows that cannot preload each other (lmguide.ballset.support)."""
+
+import numpy as np
+import pytest
+
+from lmguide.ballset import ball_set, solve_equilibrium
+from lmguide.ballset.support import _scale, pulled_off_every_ball, unopposed_direction
+from lmguide.case import ExternalLoad, case_from_dict
+from lmguide.errors import ConvergenceError
+
+from casefactory import paper_layout_dict, two_row_case
+
+
+@pytest.mark.parametrize("fz", [1e-9, 1e-3, 100.0])
+def test_an_upward_load_on_rows_that_only_push_up_is_refused_whatever_its_size(fz):
+    # two vertical rows under the block push it up only: an upward load of any size has no equilibrium (before,
+    # a tiny one crept away from the balls and ended in "not reached in 100 iterations")
+    with pytest.raises(ConvergenceError, match=r"lifts off every ball.*along \+z.*at any preload"):
+        solve_equilibrium(two_row_case(interference="2 um"), ExternalLoad(fz=fz))
+
+
+def test_rows_that_do_not_push_against_each_other_are_said_to_preload_nothing():
+    eq = solve_equilibrium(two_row_case(interference="2 um"), ExternalLoad(fz=-10.0))
+    assert any("no rows push against each other" in w and "preloads nothing" in w for w in eq.warnings)
+    assert not any("push against" in w for w in solve_equilibrium(two_row_case(), ExternalLoad(fz=-10.0)).warnings)
+    four = case_from_dict(paper_layout_dict())
+    assert not any("push against" in w for w in solve_equilibrium(four, ExternalLoad(fz=-10.0)).warnings)
+
+
+def _openings(balls, d):
+    """Each ball's gap opening n . (t + theta x p) under the motion d (y, z, L rx, L ry, L rz), by hand."""
+    L = _scale(balls)
+    t = np.array([0.0, d[0], d[1]])
+    theta = np.array(d[2:]) / L
+    w = t[None, :] + np.cross(theta[None, :], balls.position_m)
+    return np.einsum("ij,ij->i", balls.normal0, w[:, 1:])
+
+
+def test_opposed_rows_carry_every_load_direction_and_one_sided_rows_give_a_certificate():
+    rng = np.random.default_rng(11)
+    loads = np.column_stack([np.zeros(200), rng.normal(size=(200, 2)) * 100, rng.normal(size=(200, 3))])
+    four = ball_set(case_from_dict(paper_layout_dict()))
+    assert unopposed_direction(four) is None
+    assert all(pulled_off_every_ball(four, f) is None for f in loads)  # Gordan: opposed pushes span every direction
+    two = ball_set(two_row_case(interference="2 um"))
+    assert unopposed_direction(two) is not None
+    found = 0
+    for f in loads:
+        d = pulled_off_every_ball(two, f)
+        if d is None:
+            continue
+        found += 1
+        scaled = f[1:].copy()
+        scaled[2:] /= _scale(two)
+        # Farkas' certificate, checked from the balls' normals and positions: no gap closes, the load does work
+        assert _openings(two, d).min() >= -1e-9 * np.abs(_openings(two, d)).max()
+        assert scaled @ d > 0
+    assert found > 0
+    assert pulled_off_every_ball(two, np.array([0, 0, -50.0, 0, 0, 0])) is None  # pressed onto the balls
