@@ -31,6 +31,7 @@ from ..ballset.forces import ball_state, ball_tangents, tangent_stiffness
 from ..ballset.load_bound import inside_load, least_ball_load, refuse_past_hard_limits
 from ..ballset.newton import step_at_rounding
 from ..ballset.resolution import dwarfed_load_warnings, refuse_unresolved
+from ..ballset.support import opening_direction, pulling_direction
 from ..contact.validity import soft_limits_past
 from ..errors import ConvergenceError, InputError
 from .balls import DOF_NAMES, AxisBalls, axis_balls
@@ -315,6 +316,12 @@ def solve_axis_load(axis: Axis, f_ext, *, balls: AxisBalls | None = None, name: 
                    f"within 1e-9 of the load's largest component (or of 1 N) is taken as round-off; give "
                    "[axis.drive] to carry it",)
     _refuse_past_limits(axis, ab, f_ext)
+    lone = _refuse_pulled_off(axis, ab, f_ext)
+    if lone is not None and max(float(np.max(g.balls.interference_m)) for g in ab.groups) > 0:
+        dropped = dropped + (
+            f"no rows push against each other (moving the table along {_motion_text(lone)} lifts it off every ball): "
+            "the carriages' interference preloads nothing; without a load the table would rise off the balls, and "
+            "under this load they carry the load alone (opposed rows are needed for a preload)",)
     start = ab.preload_displacement if u0 is None else u0
     if ab.rails is not None:
         from .elastic import solve_elastic
@@ -347,6 +354,45 @@ def judge_rounding(st: AxisStatics, ab: AxisBalls, tol: float) -> AxisStatics:
             "preload.interference) or a larger load")
     more = dwarfed_load_warnings(st.residual_n, scale, float(np.abs(st.load).max()))
     return dataclasses.replace(st, warnings=st.warnings + more) if more else st
+
+
+def _openings(ab: AxisBalls) -> tuple[np.ndarray, np.ndarray]:
+    """Each ball's gap opening ``n0 . G q`` per unit table motion over the active coordinates (rows; rotations
+    scaled by the axis's size, so that they compare with translations), the drive's spring as two opposed
+    pushes along its lever; and the scale of each coordinate."""
+    a = ab.active
+    size = max(float(np.ptp(ab.position_m, axis=0).max()), 1e-3)
+    scale = np.array([1.0, 1.0, 1.0, size, size, size])[a]
+    rows = [np.einsum("nk,nkj->nj", g.balls.normal0, g.lever)[:, a] for g in ab.groups]
+    k = ab.drive_stiffness[0, 0]
+    if k > 0:
+        lever = ab.drive_stiffness[0, a] / k
+        rows.append(np.vstack([lever, -lever]))
+    return np.vstack(rows) / scale[None, :], scale
+
+
+def _motion_text(q) -> str:
+    names = DOF_NAMES if len(q) == 6 else DOF_NAMES[1:]
+    w = q * q / max(float(q @ q), 1e-300)
+    return " with ".join(f"{'+' if q[j] > 0 else '-'}{names[j]}" for j in np.argsort(w)[::-1] if w[j] >= 0.15)
+
+
+def _refuse_pulled_off(axis: Axis, ab: AxisBalls, f_ext):
+    """Refuse a load that pulls the table off every ball (:func:`lmguide.ballset.support.pulling_direction`,
+    Farkas' lemma), whatever its size, before the iterations creep after it; return the direction that opens
+    every gap where the rows do not push against each other (None where they do)."""
+    g, scale = _openings(ab)
+    lone = opening_direction(g)
+    if lone is None:
+        return None
+    away = pulling_direction(g, np.asarray(f_ext, dtype=float)[ab.active] / scale)
+    if away is not None:
+        raise ConvergenceError(
+            f"the load ({_load_text(f_ext)}) lifts the table off every ball that could carry it: moving it along "
+            f"{_motion_text(away)} opens every ball's gap while the load pulls it that way, so there is no "
+            "equilibrium at any preload (the balls only push); reverse the load, or give carriages whose rows "
+            "push from the other side")
+    return lone
 
 
 def _refuse_past_limits(axis: Axis, ab: AxisBalls, f_ext) -> None:

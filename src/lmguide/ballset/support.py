@@ -35,8 +35,8 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["MechanismError", "check_row_set", "pulled_off_every_ball", "unopposed_direction", "unsupported_directions",
-           "direction_text",
+__all__ = ["MechanismError", "check_row_set", "pulled_off_every_ball", "unopposed_direction", "pulling_direction",
+           "opening_direction", "unsupported_directions", "direction_text",
            "FREE_STIFFNESS_RATIO"]
 
 #: Names of the five elastic coordinates in words.
@@ -143,24 +143,32 @@ def check_row_set(balls, load_vector) -> np.ndarray:
 
 def pulled_off_every_ball(balls, load_vector, g=None):
     """The direction (a 5-vector over y, z, L rx, L ry, L rz) along which the load ``load_vector`` (6, SI) pulls
-    the block off every ball, or None where the balls can carry it (``g``: :func:`check_row_set`'s openings).
-
-    Farkas' lemma on the balls' pushes: the load is carried (``F = -sum lambda_i g_i`` with ``lambda_i >= 0``,
-    each ball pushing along its gap's opening) unless a motion ``q`` opens or keeps every gap, ``g_i q >= 0``,
-    while the load does work along it, ``F . q > 0``; then no preload holds the block (the balls only push).
-    Rows that push against each other (:func:`unopposed_direction` None) carry every load direction, so the
-    test runs only where they do not: a non-negative least-squares fit of ``F`` (Lawson and Hanson 1974), and
-    where it fails the linear programme ``max F . q  s.t.  g_i q >= 0, |q_j| <= 1`` (HiGHS) for the direction."""
+    the block off every ball, or None where the balls can carry it (``g``: :func:`check_row_set`'s openings;
+    :func:`pulling_direction`)."""
     f = np.asarray(load_vector, dtype=float)[1:].copy()
     if not np.any(f):
         return None
     L = _scale(balls)
     g = _opening_matrix(_row_ends(balls), L) if g is None else g
-    if unopposed_direction(balls, g) is None:
+    f[2:] /= L
+    return pulling_direction(g, f)
+
+
+def pulling_direction(g, f):
+    """The direction ``q`` along which the load ``f`` pulls a body off every ball of gap openings ``g`` (rows
+    ``g_i``: ball i's gap opens by ``g_i q``; coordinates scaled alike), or None where the balls can carry it.
+
+    Farkas' lemma on the balls' pushes: the load is carried (``f = -sum lambda_i g_i`` with ``lambda_i >= 0``,
+    each ball pushing along its gap's opening) unless a motion ``q`` opens or keeps every gap, ``g_i q >= 0``,
+    while the load does work along it, ``f . q > 0``; then no preload holds the body (the balls only push).
+    Balls that push against each other (:func:`opening_direction` None) carry every load direction, so the
+    test runs only where they do not: a non-negative least-squares fit of ``f`` (Lawson and Hanson 1974), and
+    where it fails the linear programme ``max f . q  s.t.  g_i q >= 0, |q_j| <= 1`` (HiGHS) for the direction."""
+    f = np.asarray(f, dtype=float)
+    if not np.any(f) or opening_direction(g) is None:
         return None
     from scipy.optimize import linprog, nnls
 
-    f[2:] /= L
     f = np.ldexp(f, -int(np.frexp(np.abs(f).max())[1]))  # only the direction counts (exact scaling)
     _, resid = nnls(-g.T, f, maxiter=50 * g.shape[0])
     fn = float(np.linalg.norm(f))
@@ -168,7 +176,7 @@ def pulled_off_every_ball(balls, load_vector, g=None):
         return None
     if np.all(g @ f >= -1e-12 * fn * np.abs(g).max()):  # the load's own direction, where it opens every gap
         return f / fn
-    res = linprog(-f / fn, A_ub=-g, b_ub=np.zeros(g.shape[0]), bounds=[(-1, 1)] * 5, method="highs")
+    res = linprog(-f / fn, A_ub=-g, b_ub=np.zeros(g.shape[0]), bounds=[(-1, 1)] * g.shape[1], method="highs")
     if res.status != 0 or -res.fun <= 1e-9:
         return None
     return res.x
@@ -176,20 +184,25 @@ def pulled_off_every_ball(balls, load_vector, g=None):
 
 def unopposed_direction(balls, g=None):
     """A direction (5-vector over y, z, L rx, L ry, L rz) that opens every ball's gap, or None where the rows push
+    against each other (:func:`opening_direction`; ``g``: :func:`check_row_set`'s openings)."""
+    return opening_direction(_opening_matrix(_row_ends(balls), _scale(balls)) if g is None else g)
+
+
+def opening_direction(g):
+    """A direction ``q`` that opens every gap of the openings ``g`` (``g_i q > 0``), or None where the balls push
     against each other: with none, an interference preloads nothing (no ball pushes back against another), and
-    without a load the block would rise off the balls. Gordan's alternative (:func:`_held_by_weights` first, the
-    linear programme of :func:`_off_every_ball` without a load only where it finds no proof); ``g``:
-    :func:`check_row_set`'s openings."""
-    g = _opening_matrix(_row_ends(balls), _scale(balls)) if g is None else g
-    zero = np.zeros(5)
+    without a load the body would rise off the balls. Gordan's alternative (:func:`_held_by_weights` first, the
+    linear programme of :func:`_off_every_ball` without a load only where it finds no proof)."""
+    d = g.shape[1]
+    zero = np.zeros(d)
     if _held_by_weights(g, zero):
         return None
-    for e in np.vstack([np.eye(5), -np.eye(5)]):  # a single coordinate, where one does it, reads best
+    for e in np.vstack([np.eye(d), -np.eye(d)]):  # a single coordinate, where one does it, reads best
         if np.all(g @ e > 1e-9 * np.abs(g).max()):
             return e
     res = _off_every_ball(g, zero)
     if res.status == 0 and -res.fun > 1e-9:
-        return res.x[:5]
+        return res.x[:d]
     return None
 
 
@@ -197,9 +210,10 @@ def _off_every_ball(g, f):
     """The linear programme ``max t  s.t.  g_i q >= t,  f . q = 0,  |q_j| <= 1`` (scipy's HiGHS result)."""
     from scipy.optimize import linprog
 
-    # variables (q1..q5, t): maximise t
-    c = np.zeros(6)
-    c[5] = -1.0
+    d = g.shape[1]
+    # variables (q1..qd, t): maximise t
+    c = np.zeros(d + 1)
+    c[d] = -1.0
     a_ub = np.hstack([-g, np.ones((g.shape[0], 1))])  # t - g_i q <= 0
     b_ub = np.zeros(g.shape[0])
     fn = float(np.linalg.norm(f))
@@ -207,7 +221,7 @@ def _off_every_ball(g, f):
     # every ball is the equilibrium solve's to report: it says "lifts off every ball")
     a_eq = np.append(f / fn, 0.0)[None, :] if fn > 0 else None
     b_eq = np.zeros(1) if fn > 0 else None
-    return linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=[(-1, 1)] * 5 + [(None, 1)],
+    return linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=[(-1, 1)] * d + [(None, 1)],
                    method="highs")
 
 
@@ -226,19 +240,19 @@ def _held_by_weights(g, f) -> bool:
     ``r`` (a least-norm solve); rows pushing from opposite sides give all-positive weights at once.
     False means no proof: the programme decides (a mechanism, or a layout these weights do not cover).
     """
-    n = g.shape[0]
+    n, d = g.shape
     fn = float(np.linalg.norm(f))
-    P = np.eye(5) - np.outer(f, f) / fn**2 if fn > 0 else np.eye(5)
+    P = np.eye(d) - np.outer(f, f) / fn**2 if fn > 0 else np.eye(d)
     gp = g @ P
     A = np.vstack([gp.T, np.ones((1, n))])
-    b = np.zeros(6)
-    b[5] = 1.0
+    b = np.zeros(d + 1)
+    b[d] = 1.0
     lam0 = np.full(n, 1.0 / n)
     lam = lam0 - np.linalg.pinv(A) @ (A @ lam0 - b)
     if not np.all(lam >= 0.0) or abs(lam.sum() - 1.0) > 1e-12:
         return False
     r = P @ (g.T @ lam)
-    return bool(np.linalg.norm(r) * np.sqrt(5.0) < _HELD_MARGIN)
+    return bool(np.linalg.norm(r) * np.sqrt(float(d)) < _HELD_MARGIN)
 
 
 def _least_motion(g, f_unit):
