@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..case import Case, ExternalLoad
-from ..case.validate import row_span_warnings
+from ..case.validate import case_warnings
 from ..errors import ConvergenceError
 from .forces import ball_state, ball_tangents, reference_approach, tangent_stiffness
 from .newton import newton_equilibrium
@@ -88,8 +88,8 @@ class Equilibrium:
     residual_n : norm of the force imbalance left [N, N m]
     warnings : the soft validity limits of the contact law that the most loaded ball is past, in words
         (:mod:`lmguide.contact.validity`; past a hard limit there is no result), directions held only by
-        the turning of the contact angles, and rows spread wider than a carriage
-        (:func:`lmguide.case.validate.row_span_warnings`)
+        the turning of the contact angles, rows spread wider than a carriage and a mass unlike its inertia
+        (:func:`lmguide.case.validate.case_warnings`)
     row_names : the case's name of each row (for legends)
     """
 
@@ -323,7 +323,7 @@ def solve_equilibrium(case: Case, load: ExternalLoad | None = None, *, balls: Ba
     warnings = _contact_angle_only(K6_normal, tangent_stiffness(G, T_ref), balls, p, n, k, dist)
     if balls.contacts is not None:
         warnings = warnings + most_loaded_ball_warnings(case, balls.contacts, p, balls.row)
-    warnings = row_span_warnings(case) + warnings
+    warnings = case_warnings(case) + warnings
     if np.max(balls.interference_m) > 0 and lone is not None:
         warnings = warnings + (
             f"no rows push against each other (moving the block along {direction_text(lone)} lifts it off every "

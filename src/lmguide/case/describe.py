@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .model import Case
-from .schema import SECTIONS, Section, SectionValues
+from .schema import SECTIONS, Section, SectionValues, source_of
 from .sections.guide import GUIDE_SECTIONS
 
 __all__ = ["CaseValue", "CaseDescription", "describe_case", "value_source"]
@@ -55,13 +55,7 @@ class CaseDescription:
 
 def value_source(case: Case, path: str, default: str = "default") -> str:
     """The source the case file gives for ``path`` or for a table around it (``case.sources``), else ``default``."""
-    p = path
-    while p:
-        if p in case.sources:
-            return case.sources[p]
-        cut = max(p.rfind("."), p.rfind("["))
-        p = p[:cut] if cut > 0 else ""
-    return default
+    return source_of(case.sources, path, default)
 
 
 def _display(value, unit: str):
@@ -115,6 +109,16 @@ def _section_values(case: Case, v: SectionValues, spec: Section, out: list) -> N
         out.append(CaseValue(path, shown, u, value_source(case, path, "given" if f.name in v else "default")))
 
 
+def _inertia_source(case: Case) -> str:
+    """The source of the body's inertia tensor: the boxes' or the tensor's where the file gives them, else that
+    of the moments jx, jy, jz (one, or each by name where they differ)."""
+    if "body.inertia" in case.sources:
+        return case.sources["body.inertia"]
+    js = {j: value_source(case, f"body.{j}", "given") for j in ("jx", "jy", "jz")}
+    same = set(js.values())
+    return same.pop() if len(same) == 1 else "; ".join(f"{j}: {v}" for j, v in js.items())
+
+
 def describe_case(case: Case) -> CaseDescription:
     """Every value of ``case`` with unit and source, derived quantities, and the sections' uses."""
     vals: list[CaseValue] = []
@@ -123,30 +127,33 @@ def describe_case(case: Case) -> CaseDescription:
         shown, u = _display(value, unit)
         vals.append(CaseValue(path, shown, u, value_source(case, path, default)))
 
-    add("contact_law", case.contact_law, "", "default")
-    add("contact_stiffness_factor", case.contact_stiffness_factor, "", "default")
+    # The loader records the source of every value the file does not write (a default, or the formula that
+    # derives it: a groove radius from a conformity, a load zone from a pitch); what is left is given.
+    add("contact_law", case.contact_law, "")
+    add("contact_stiffness_factor", case.contact_stiffness_factor, "")
     add("ball.diameter", case.ball_diameter, "m")
     for part, mat in (("ball", case.ball_material), ("rail", case.rail_material), ("block", case.block_material)):
         add(f"{part}.material", f"{mat.name} (E {mat.youngs_modulus / 1e9:.4g} GPa, nu {mat.poisson_ratio:.3g}, "
             f"rho {mat.density:.5g} kg/m^3)", "")
-    for side in ("rail", "block"):  # given as the radius or as the conformity: its source either way
-        add(f"{side}.groove_radius", getattr(case, f"{side}_groove_radius"), "m",
-            value_source(case, f"{side}.conformity", "given"))
+    for side in ("rail", "block"):
+        add(f"{side}.groove_radius", getattr(case, f"{side}_groove_radius"), "m")
     add(f"preload.{case.preload.given_as}",
         case.preload.interference * (1 if case.preload.given_as == "interference" else -1), "m")
     add("body.mass", case.body.mass, "kg")
     for i, row in enumerate(case.rows):
         p = f"rows[{i}]"
         add(f"{p}.name", row.name, "")
+        add(f"{p}.x_offset", row.x_offset + case.file_mass_centre[0], "m")
         add(f"{p}.y", row.y + case.file_mass_centre[1], "m")
         add(f"{p}.z", row.z + case.file_mass_centre[2], "m")
         add(f"{p}.contact_angle", row.contact_angle, "rad")
         add(f"{p}.direction", f"normal ({row.normal[0]:+.3f}, {row.normal[1]:+.3f})", "")
         add(f"{p}.balls", row.balls, "")
-        add(f"{p}.load_zone_length", row.load_zone_length, "m", value_source(case, f"{p}.ball_pitch", "given"))
-        add(f"{p}.interference", row.interference, "m", value_source(case, "preload.interference"))
+        add(f"{p}.load_zone_length", row.load_zone_length, "m")
+        own = case.sources.get(f"{p}.interference") or case.sources.get(f"{p}.clearance")  # as the row gives it
+        add(f"{p}.interference", row.interference, "m", own or value_source(case, p, "given"))
     for k in ("fy", "fz", "mx", "my", "mz"):
-        add(f"load.{k}", getattr(case.load, k), "N" if k.startswith("f") else "N*m", "default (none)")
+        add(f"load.{k}", getattr(case.load, k), "N" if k.startswith("f") else "N*m")
     for name, spec in SECTIONS.items():
         v = case.sections.get(name)
         if isinstance(v, SectionValues):
@@ -157,16 +164,21 @@ def describe_case(case: Case) -> CaseDescription:
 
     J = case.body.inertia_matrix
     whose = " of carriage type 'default'" if "axis" in case.sections else ""  # an axis's [body] is a carriage's
-    der = [CaseValue(f"body.inertia{whose} (about the mass centre)", J.round(12).tolist(), "kg*m^2", "derived"),
+    # each row gives the source of the value it shows: derived where the file gives the other form (the boxes
+    # for an inertia, the groove radius for a conformity), else the file's own source or "given"
+    der = [CaseValue(f"body.inertia{whose} (about the mass centre)", J.round(12).tolist(), "kg*m^2",
+                     _inertia_source(case)),
            CaseValue(f"body.mass_centre{whose} (file frame)", [c * 1e3 for c in case.file_mass_centre], "mm",
-                     "derived"),
-           CaseValue("rail conformity", case.rail_conformity, "", "derived"),
-           CaseValue("block conformity", case.block_conformity, "", "derived"),
-           CaseValue("balls in all rows", case.n_balls, "", "derived")]
+                     value_source(case, "body.mass_centre", "given")),
+           CaseValue("rail conformity", case.rail_conformity, "", value_source(case, "rail.conformity", "given")),
+           CaseValue("block conformity", case.block_conformity, "", value_source(case, "block.conformity", "given")),
+           CaseValue("balls in all rows", case.n_balls, "", "derived: sum of rows[i].balls")]
     for i, row in enumerate(case.rows):
-        der.append(CaseValue(f"rows[{i}] ball pitch", row.ball_pitch * 1e3, "mm", "derived"))
+        der.append(CaseValue(f"rows[{i}] ball pitch", row.ball_pitch * 1e3, "mm",
+                             value_source(case, f"rows[{i}].ball_pitch", "given")))
     ev = np.linalg.eigvalsh(J)
-    der.append(CaseValue(f"principal inertias{whose}", sorted(ev.tolist()), "kg*m^2", "derived"))
+    der.append(CaseValue(f"principal inertias{whose}", sorted(ev.tolist()), "kg*m^2",
+                         "derived: eigenvalues of body.inertia"))
     uses = [(", ".join(g.name for g in GUIDE_SECTIONS), GUIDE_SECTIONS[0].used_for)]
     for name, spec in SECTIONS.items():
         if name in case.sections:

@@ -14,7 +14,7 @@ from .bodies import box_inertia, combine_boxes
 from .materials import read_material
 from .model import STEEL, Case, ExternalLoad, Material, Preload, RigidBody, Row
 from . import sections as _sections  # noqa: F401  (registers the sections)
-from .schema import SECTIONS, read_section
+from .schema import SECTIONS, read_section, source_of
 from .sections.guide import DIRECTIONS, LOAD, PRELOAD, body_inertia, case_spec
 from .toml_file import read_toml_file
 from .validate import validate_case
@@ -112,6 +112,52 @@ def _types_see_materials(data: dict) -> dict:
     return {**data, "axis": {**axis, "carriage_types": types}}
 
 
+def _derived(formula: str, sources: dict, *inputs: str) -> str:
+    """``derived: formula``, with the sources the file gives the inputs (field paths) it is derived from."""
+    given = [f"{p}: {sources[p]}" for p in inputs if p in sources]
+    return f"derived: {formula}" + (f" ({'; '.join(given)})" if given else "")
+
+
+def _note_unwritten(v, preload: Preload, sources: dict) -> None:
+    """Record, for each value of the guide's sections that the file does not write, where it comes from: a
+    default or the formula that derives it from the values written (what `lmguide cases show` prints as its
+    source). Only for values without a source of their own: what the file says is never replaced."""
+    note = sources.setdefault
+    for key, shown in (("contact_law", v["contact_law"]),
+                       ("contact_stiffness_factor", f"{v['contact_stiffness_factor']:g}")):
+        if key not in v:
+            note(key, f"default ({shown})")
+    for side in ("rail", "block"):
+        if "conformity" in v[side]:
+            note(f"{side}.groove_radius", _derived("conformity x ball diameter", sources, f"{side}.conformity"))
+        else:
+            note(f"{side}.conformity", _derived("groove_radius / ball diameter", sources, f"{side}.groove_radius"))
+    pre = f"preload.{preload.given_as}"
+    pre_source = source_of(sources, pre)
+    for r in v["rows"]:
+        p = r.path
+        if "ball_pitch" in r:
+            note(f"{p}.load_zone_length", _derived("ball_pitch x (balls - 1)", sources, f"{p}.ball_pitch"))
+        else:
+            note(f"{p}.ball_pitch", _derived("load_zone_length / (balls - 1)", sources, f"{p}.load_zone_length"))
+        if "name" not in r:
+            note(f"{p}.name", "default (the row's path)")
+        if "x_offset" not in r:
+            note(f"{p}.x_offset", "default (0)")
+        if "interference" not in r and "clearance" not in r:
+            note(f"{p}.interference", f"default: {pre}" + (f" ({pre_source})" if pre_source else ""))
+    body = v["body"]
+    if body["boxes"]:
+        for key in ("mass", "inertia", "mass_centre"):
+            note(f"body.{key}", "derived: from the boxes' sizes and densities")
+    elif "mass_centre" not in body:
+        note("body.mass_centre", "default (the file's origin)")
+    ld = v["load"]
+    for key in ("fy", "fz", "mx", "my", "mz"):
+        if ld is None or key not in ld:
+            note(f"load.{key}", "default (none)")
+
+
 def case_from_dict(data: dict, default_name: str = "case") -> Case:
     """Build and validate a case from the parsed TOML ``data``."""
     if not isinstance(data, dict):
@@ -125,8 +171,7 @@ def case_from_dict(data: dict, default_name: str = "case") -> Case:
         preload = Preload(pre["interference"], "interference")
     else:
         preload = Preload(-pre["clearance"], "clearance")
-    if v["body"]["boxes"]:
-        sources.setdefault("body.mass", "derived: from the boxes' sizes and densities")
+    _note_unwritten(v, preload, sources)
     body, centre = _body(v["body"])
     _check_rows(v["rows"], v["ball"]["diameter"])
     rows = tuple(_row(r, centre, preload.interference) for r in v["rows"])

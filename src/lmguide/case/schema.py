@@ -34,7 +34,7 @@ from ..errors import CaseError, UnknownFieldError, close_matches, unknown_name
 from ..units import DIMENSIONS, to_si
 
 __all__ = ["REQUIRED", "Field", "Section", "positive", "SectionValues", "read_section", "register_section", "SECTIONS",
-           "section", "describe_section"]
+           "section", "describe_section", "written_unit", "source_of"]
 
 
 class _Required:
@@ -69,6 +69,8 @@ class Field:
     open_bounds : bounds are exclusive (``minimum=0`` then means positive)
     angle_unit : unit of a bare number for an angle (``"deg"`` or ``"rad"``); a quoted bare number
         (``"1.2"``) is read the same way
+    noun, meaning : what a refusal of the bounds calls the value (``"a conformity"``; default ``"a value"``)
+        and what it is, said after the bound (``"groove radius / ball diameter"``)
     """
 
     name: str
@@ -81,6 +83,8 @@ class Field:
     maximum: float | None = None
     open_bounds: bool = False
     angle_unit: str = "deg"
+    noun: str = "a value"
+    meaning: str = ""
 
     def __post_init__(self):
         if self.kind not in _KINDS:
@@ -93,7 +97,15 @@ class Field:
         return tuple(c)
 
     def unit(self) -> str:
-        return "deg" if self.dimension == "angle" and self.angle_unit == "deg" else DIMENSIONS[self.dimension]
+        """The field's unit as a case file writes it (``kg*m^2``, not pint's ``kg*m**2``)."""
+        if self.dimension == "angle" and self.angle_unit == "deg":
+            return "deg"
+        return written_unit(DIMENSIONS[self.dimension])
+
+
+def written_unit(unit: str) -> str:
+    """``unit`` as a case file writes it: powers with ``^`` (``m**4`` -> ``m^4``)."""
+    return unit.replace("**", "^")
 
 
 def positive(name: str, dimension: str, doc: str, default: Any = None, kind: str = "quantity") -> Field:
@@ -212,12 +224,29 @@ def _bounds(f: Field, x: float, path: str, shown) -> None:
     def fmt(v):
         return f"{v * scale:.6g} {unit}".strip()
 
+    def refuse(rel: str, bound: float):
+        text = f"got {shown!r}; expected {f.noun} {rel} {fmt(bound)}" + (f" ({f.meaning})" if f.meaning else "")
+        if f.dimension == "length" and _bare_number(shown) and _within(f, x * 1e-3):
+            # a bare number is SI: one that fits only when read in mm was most likely meant in mm
+            text += f' (a bare number is read in m: did you mean "{shown} mm"?)'
+        return CaseError(text, path)
+
     if lo is not None and (x <= lo if f.open_bounds else x < lo):
-        rel = "above" if f.open_bounds else "at least"
-        raise CaseError(f"got {shown!r}; expected a value {rel} {fmt(lo)}", path)
+        raise refuse("above" if f.open_bounds else "at least", lo)
     if hi is not None and (x >= hi if f.open_bounds else x > hi):
-        rel = "below" if f.open_bounds else "at most"
-        raise CaseError(f"got {shown!r}; expected a value {rel} {fmt(hi)}", path)
+        raise refuse("below" if f.open_bounds else "at most", hi)
+
+
+def _within(f: Field, x: float) -> bool:
+    """``x`` [SI] inside the bounds of ``f``."""
+    lo, hi = f.minimum, f.maximum
+    return ((lo is None or (x > lo if f.open_bounds else x >= lo))
+            and (hi is None or (x < hi if f.open_bounds else x <= hi)))
+
+
+def _bare_number(v) -> bool:
+    """A number written without a unit (``5.556``, not ``"5.556 mm"``)."""
+    return isinstance(v, Real) and not isinstance(v, bool)
 
 
 def _quantity(f: Field, v, path: str) -> float:
@@ -228,11 +257,13 @@ def _quantity(f: Field, v, path: str) -> float:
             pass
     if isinstance(v, str) and f.dimension != "dimensionless":
         try:
-            float(v)
+            bare = float(v)
         except ValueError:
             pass
         else:
-            raise CaseError(f"got {v!r}; a quoted number needs a unit, such as '{v} {DIMENSIONS[f.dimension]}', "
+            # the example unit: mm for a length that fits its bounds only when read in mm
+            unit = "mm" if f.dimension == "length" and not _within(f, bare) and _within(f, bare * 1e-3) else f.unit()
+            raise CaseError(f"got {v!r}; a quoted number needs a unit, such as '{v.strip()} {unit}', "
                             "or write it unquoted for SI", path)
     x = to_si(v, f.dimension, path, angle_default_unit=f.angle_unit if f.dimension == "angle" else "rad")
     _bounds(f, x, path, v)
@@ -369,6 +400,18 @@ def read_section(data, spec: Section, sources: dict, *, path: str | None = None,
     if spec.check is not None:
         spec.check(out)
     return out
+
+
+def source_of(sources: Mapping[str, str], path: str, default: str | None = None) -> str | None:
+    """The source collected for ``path`` (``rows[0].ball_pitch``) or for the nearest table around it
+    (``rows[0]``, then ``rows``), else ``default``."""
+    p = path
+    while p:
+        if p in sources:
+            return sources[p]
+        cut = max(p.rfind("."), p.rfind("["))
+        p = p[:cut] if cut > 0 else ""
+    return default
 
 
 #: The registered top-level sections of a case file, by name, in registration order.

@@ -9,8 +9,8 @@ import numpy as np
 from .registry import CONTACT_LAWS
 from ..errors import CaseError
 
-__all__ = ["validate_case", "validate_inertia", "row_span_warnings", "ROW_SPAN_M"]
-
+__all__ = ["validate_case", "validate_inertia", "row_span_warnings", "ROW_SPAN_M", "gyration_warnings",
+           "GYRATION_RATIO", "case_warnings", "rows_extent"]
 
 
 #: Span of a carriage's rows [m] beyond which a case is warned of: assumed, twice the width of the widest
@@ -31,6 +31,48 @@ def row_span_warnings(case) -> tuple[str, ...]:
                    f"rows[{lo}].{name} {pos[lo] * 1e3:.6g} mm): a carriage's rows lie within a few hundred mm of "
                    f"each other (warned above {ROW_SPAN_M:g} m, assumed); check the units (a length in m meant as mm?)")
     return tuple(out)
+
+
+#: Ratio of a body's radius of gyration to the extent of its rows beyond which a case is warned of: assumed. A
+#: payload may well outreach its carriage, but a radius of gyration ten times the rows' extent (1.2 m on a size-30
+#: block whose rows span 120 mm: a uniform beam 4 m long on one carriage) is more likely a mass in g meant as kg
+#: (a factor sqrt(1000), about 32, on the radius) or an inertia in the wrong unit than a carriage's payload.
+GYRATION_RATIO = 10.0
+
+
+def rows_extent(case) -> float:
+    """Diagonal [m] of the box that holds every row's load zone (x, y, z); at least the ball diameter."""
+    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+    for row in case.rows:
+        for x in (row.x_offset - row.load_zone_length / 2, row.x_offset + row.load_zone_length / 2):
+            p = np.array([x, row.y, row.z])
+            lo, hi = np.minimum(lo, p), np.maximum(hi, p)
+    return max(float(np.linalg.norm(hi - lo)) if case.rows else 0.0, case.ball_diameter)
+
+
+def gyration_warnings(case) -> tuple[str, ...]:
+    """A warning where a radius of gyration sqrt(J / m) of the body of ``case`` about its mass centre exceeds
+    :data:`GYRATION_RATIO` times the rows' extent (:func:`rows_extent`); none for a body of boxes, whose mass and
+    inertia are those of its boxes."""
+    if str(case.sources.get("body.mass", "")).startswith("derived: from the boxes"):
+        return ()
+    m, J = case.body.mass, case.body.inertia_matrix
+    extent = rows_extent(case)
+    radii = [math.sqrt(max(J[i, i], 0.0) / m) for i in range(3)]
+    i = int(np.argmax(radii))
+    if not radii[i] > GYRATION_RATIO * extent:
+        return ()
+    a = "xyz"[i]
+    return (f"body.mass {m:.6g} kg and the moment of inertia about {a} (body.j{a} or body.inertia) "
+            f"{J[i, i]:.6g} kg*m^2 give a radius of gyration sqrt(J/m) = {radii[i]:.4g} m, "
+            f"{radii[i] / extent:.3g} times the extent of the rows ({extent * 1e3:.4g} mm, the diagonal of their "
+            f"load zones; warned above {GYRATION_RATIO:g} times, assumed): check the units (a mass in g meant as "
+            "kg? an inertia in kg*m^2 meant as kg*cm^2?)",)
+
+
+def case_warnings(case) -> tuple[str, ...]:
+    """Every plausibility warning of ``case``: :func:`row_span_warnings` and :func:`gyration_warnings`."""
+    return row_span_warnings(case) + gyration_warnings(case)
 
 
 def validate_inertia(inertia, field: str = "body.inertia") -> None:

@@ -60,7 +60,7 @@ def _groove(name: str, doc: str) -> Section:
         Field("groove_radius", "quantity", "length", doc="radius of the raceway groove's cross-section; or "
               "conformity", minimum=BALL_M[0] / 2, maximum=BALL_M[1] * 5),
         Field("conformity", "number", doc="groove radius / ball diameter (typically 0.51 to 0.54); or groove_radius",
-              minimum=0.5, open_bounds=True),
+              minimum=0.5, open_bounds=True, noun="a conformity", meaning="groove radius / ball diameter"),
         Field("material", "material", doc=f"{_MATERIAL_DOC}; default steel"),
     ))
 

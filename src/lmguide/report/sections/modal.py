@@ -34,12 +34,11 @@ def solid_rows(names, freq_hz, flexible, free) -> dict:
 
 def render(ctx) -> SectionContent:
     cf, rg = ctx.get("closed_form"), ctx.get("rigid")
-    if rg is None:
-        return SectionContent((Absent(f"No modal result: {ctx.error('rigid') or ctx.error('equilibrium')}"),))
-    solid = ctx.get("solid") if ctx.options.solid else None
     axis = ctx.is_axis
     items = []
     if axis:
+        # the machine's modes stand on the axis's load cases, whatever the lone carriage type does at the top-level
+        # [load] (e.g. no equilibrium there without preload)
         items.append(lone_carriage_note(ctx, "The machine's modes, the table on all its carriages, are the first table "
                                                 "below (and in the Axis section)."))
         modes = ctx.get("axis_modes")
@@ -47,6 +46,11 @@ def render(ctx) -> SectionContent:
             items.append(Absent(f"No table modes (taken at the axis's first load case): {ctx.error('axis_modes')}"))
         else:
             items += modes_table(modes, ctx.axis_first_statics.load_case)
+    if rg is None:
+        who = "one carriage of type 'default' alone under the top-level [load]" if axis else "the case's load"
+        items.append(Absent(f"No modal result for {who}: {ctx.error('rigid') or ctx.error('equilibrium')}"))
+        return SectionContent(tuple(items))
+    solid = ctx.get("solid") if ctx.options.solid else None
     models = [("closed form, Eqs. (13)-(18) [Hz]", cf), (f"rigid body on ball springs (FEM I, {'tangent' if 'tangent' in rg.form else 'normal'} springs) [Hz]", rg)]
     cols = {}
     order = []

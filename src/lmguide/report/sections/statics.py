@@ -9,7 +9,11 @@ from .axis import lone_carriage_note
 
 
 def _stiffness_sweep(case, n: int = 21):
-    """Vertical and lateral stiffness [N/m] of the block against a vertical and a lateral load [N]."""
+    """Vertical and lateral stiffness [N/m] of the block against a vertical and a lateral load [N].
+
+    The load range is set by the equilibrium at zero external load; where the block has none there (no
+    preload, a clearance, rows that hold it only when a load presses it onto them), that solve's
+    :class:`~lmguide.errors.LmguideError` is raised (see :func:`_no_sweep_sentence`)."""
     from ...ballset import solve_equilibrium
     from ...ballset.layout import ball_set
     from ...case import ExternalLoad
@@ -36,7 +40,7 @@ def _stiffness_sweep(case, n: int = 21):
 def _preload_force(case) -> float | None:
     """The carriage's preload force F_pre [N] (:func:`lmguide.ratings.preload.preload_state`), None where the
     layout has no opposed rows or no preload."""
-    from ...errors import InputError
+    from ...errors import LmguideError
     from ...ratings.preload import preload_state
 
     q0 = max(r.interference for r in case.rows)
@@ -44,15 +48,34 @@ def _preload_force(case) -> float | None:
         return None
     try:
         return float(preload_state(case, q0).preload_force_n)
-    except InputError:
+    except LmguideError:
         return None
+
+
+def _no_sweep_sentence(case, exc) -> str:
+    """Why the stiffness-against-load figure is left out: the block has no equilibrium at zero external load
+    (``exc``, the error of that solve), which sets the figure's load range; the case's own load is not involved."""
+    from ...errors import InputError, bare_message
+
+    q0 = max(r.interference for r in case.rows)
+    if q0 <= 0:
+        # without interference the balls carry nothing unless a load presses the block onto them
+        reason = (f"with {'no preload' if q0 == 0 else 'a clearance'} (interference {q0 * 1e6:.4g} um) "
+                  "no ball is in contact")
+    else:
+        reason = bare_message(exc) if isinstance(exc, InputError) else str(exc)
+    return ("Stiffness against load is left out: its load range is the sum of the balls' normal loads at zero "
+            f"external load, not the case's load, and at zero external load the block has no equilibrium ({reason}).")
 
 
 def render(ctx) -> SectionContent:
     case = ctx.case
     eq = ctx.get("equilibrium")
     if eq is None:
-        return SectionContent((Absent(f"No equilibrium for this case's preload and load: {ctx.error('equilibrium')}"),))
+        who = ("of one carriage of type 'default' alone under the top-level [load] and its preload (the machine's "
+               "statics, on its load cases, are in the Axis section)" if ctx.is_axis else
+               "for this case's preload and load")
+        return SectionContent((Absent(f"No equilibrium {who}: {ctx.error('equilibrium')}"),))
     import plotly.graph_objects as go
     from plotly.subplots import make_subplots
 
@@ -116,26 +139,35 @@ def render(ctx) -> SectionContent:
     fig.update_layout(height=430, margin=dict(t=40))
     items.append(Figure(fig, f"Maximum pressure of each ball's rail-side and block-side contact ({case.contact_law} "
                              "law; the ball's load shared by its two contacts in series)."))
-    sweep, f_max = _stiffness_sweep(case)
-    pre = _preload_force(case)
-    fig = make_subplots(rows=1, cols=2, subplot_titles=("Vertical stiffness against vertical load",
-                                                        "Lateral stiffness against lateral load"))
-    for col, (key, dof, label) in enumerate((("fz", "kz", "Fz [N] (+ up, pulls the block off the rail)"),
-                                             ("fy", "ky", "Fy [N]")), 1):
-        f, k = sweep[key]
-        fig.add_trace(go.Scatter(x=f, y=k / 1e6, mode="lines+markers", name=dof, showlegend=False), 1, col)
-        fig.update_xaxes(title_text=label, row=1, col=col)
-        fig.update_yaxes(title_text=f"{dof} [N/um]", rangemode="tozero", row=1, col=col)
-    fig.update_layout(height=380, margin=dict(t=40))
-    n_missing = sum(21 - len(v[0]) for v in sweep.values())
-    items.append(Figure(fig, f"Tangent stiffness from the equilibrium at each load, from -{f_max:.4g} N to "
-                             f"+{f_max:.4g} N, a load scale: the sum of the {len(b.row)} balls' normal loads at zero "
-                             "external load (not the carriage's preload force"
-                             + (f" F_pre = {pre:.4g} N: the sum of Q n_z over the balls that carry a downward load, "
-                                "at zero load, as `lmguide life` prints it" if pre is not None else "")
-                             + ")"
-                             + (f"; {n_missing} loads left out: they lift off every ball that could carry them"
-                                if n_missing else "") + "."))
+    from ...errors import LmguideError
+
+    try:
+        sweep, f_max = _stiffness_sweep(case)
+    except LmguideError as exc:
+        items.append(Absent(_no_sweep_sentence(case, exc)))
+        K = eq.stiffness_matrix
+        items.append(Text(f"Tangent stiffness at the case's own load (the equilibrium above): kz = {K[2, 2] / 1e6:.4g} "
+                          f"N/um, ky = {K[1, 1] / 1e6:.4g} N/um.", note=True))
+    else:
+        pre = _preload_force(case)
+        fig = make_subplots(rows=1, cols=2, subplot_titles=("Vertical stiffness against vertical load",
+                                                            "Lateral stiffness against lateral load"))
+        for col, (key, dof, label) in enumerate((("fz", "kz", "Fz [N] (+ up, pulls the block off the rail)"),
+                                                 ("fy", "ky", "Fy [N]")), 1):
+            f, k = sweep[key]
+            fig.add_trace(go.Scatter(x=f, y=k / 1e6, mode="lines+markers", name=dof, showlegend=False), 1, col)
+            fig.update_xaxes(title_text=label, row=1, col=col)
+            fig.update_yaxes(title_text=f"{dof} [N/um]", rangemode="tozero", row=1, col=col)
+        fig.update_layout(height=380, margin=dict(t=40))
+        n_missing = sum(21 - len(v[0]) for v in sweep.values())
+        items.append(Figure(fig, f"Tangent stiffness from the equilibrium at each load, from -{f_max:.4g} N to "
+                                 f"+{f_max:.4g} N, a load scale: the sum of the {len(b.row)} balls' normal loads at zero "
+                                 "external load (not the carriage's preload force"
+                                 + (f" F_pre = {pre:.4g} N: the sum of Q n_z over the balls that carry a downward load, "
+                                    "at zero load, as `lmguide life` prints it" if pre is not None else "")
+                                 + ")"
+                                 + (f"; {n_missing} loads left out: they lift off every ball that could carry them"
+                                    if n_missing else "") + "."))
     return SectionContent(tuple(items))
 
 
