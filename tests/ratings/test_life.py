@@ -100,7 +100,7 @@ def test_vendor_derives_a_missing_dynamic_moment_rating_and_says_so():
     r = LoadRatings(30e3, 40e3, static_moments_nm=(400.0, None, None))
     v = vendor_loads(r, ExternalLoad(my=10.0))
     assert v.dynamic_n == pytest.approx(30e3 * 10 / (400 * 30 / 40))
-    assert "M0 C / C0" in v.notes[0]
+    assert v.derived[0].formula == "MA0 C / C0" and "MA0 C / C0" in v.notes[0]
     with pytest.raises(InputError, match="static_rolling_moment"):
         vendor_loads(r, ExternalLoad(mx=1.0))
 

@@ -286,6 +286,26 @@ def _warn_gross_sliding(fm, levels) -> None:
                   "value there", markup=False, soft_wrap=True)
 
 
+#: The paper's force levels [N] (Fig. 9; the first mode adds 0.1 N), the defaults without a case's friction model.
+PAPER_SWEEP_FORCES = "0.2,0.5,1,2,3,4,4.5"
+PAPER_FIRST_MODE_FORCES = "0.1,0.2,0.5,1,2,3,4,4.5"
+
+
+def _force_levels(forces: str | None, choice: "FrictionChoice", paper_default: str) -> tuple[list[float], str]:
+    """The force levels of a test [N] and where they come from, in words: ``--forces``; else, for a model from
+    the case's [friction] table, shares of its break-away force (:func:`lmguide.friction.breakaway_force_levels`,
+    as the report's friction section takes them); else the paper's levels ``paper_default``."""
+    from ..friction.levels import breakaway_force_levels, breakaway_levels_text
+
+    if forces is not None:
+        return _list(forces, "force", "--forces"), "--forces"
+    if choice.source == "case":
+        levels = list(breakaway_force_levels(choice.model, field="--forces"))
+        return levels, f"{breakaway_levels_text(choice.model)} (the default with a case's [friction] model)"
+    return _list(paper_default, "force", "--forces"), ("the paper's (Yi et al. 2007, Fig. 9), the default without a "
+                                                       "case's [friction] model")
+
+
 def _print_json(obj) -> None:
     sys.stdout.write(json_text(obj, indent=1) + "\n")
 
@@ -503,7 +523,9 @@ def sweep(
     kind: str = typer.Option("force", "--kind", help="'force' (Fig. 9: force levels at --freq) or 'frequency' "
                                                      "(Fig. 10: frequencies at --force-level)."),
     forces: Optional[str] = typer.Option(None, "--forces", help="--kind force: force amplitudes [N], "
-                                                                "comma-separated (default 0.2,0.5,1,2,3,4,4.5)."),
+                                         "comma-separated (default: for a --case's [friction] model 5, 15, 35, 60 "
+                                         "and 90 % of its break-away force, else the paper's "
+                                         "0.2,0.5,1,2,3,4,4.5)."),
     freq: Optional[float] = typer.Option(None, "--freq", help="--kind force: frequency [Hz] (default 0.5; paper: "
                                                               "under 1 Hz)."),
     freqs: Optional[str] = typer.Option(None, "--freqs", help="--kind frequency: frequencies [Hz], comma-separated "
@@ -538,10 +560,11 @@ def sweep(
         freq = 0.5 if freq is None else freq
         if not (math.isfinite(freq) and freq > 0):
             raise InputError(f"got {freq!r}; expected a frequency > 0 Hz", "--freq")
-        levels = _list("0.2,0.5,1,2,3,4,4.5" if forces is None else forces, "force", "--forces")
+        levels, levels_source = _force_levels(forces, choice, PAPER_SWEEP_FORCES)
         names = {"freq_hz": "--freq", "sine.amplitude": "--forces", "carriage.mass_kg": "--mass"}
     else:
         fl = _list("0.5,5,20,40,60,100" if freqs is None else freqs, "frequency", "--freqs")
+        levels_source = "--force-level" if force_level is not None else "the --force-level default, 1 N"
         level = _positive("1.0" if force_level is None else force_level, "force", "--force-level", "N")
         names = {"freq_hz": "--freqs", "sine.amplitude": "--force-level", "carriage.mass_kg": "--mass"}
     out_dir = _out_dir(out_dir, [f"sweep_{kind}.png"], force)
@@ -561,7 +584,8 @@ def sweep(
             files.done(f"sweep_{kind}.png")
     if json_out:
         _print_json({"model_parameters": fm.to_dict(), "friction_source": choice.to_dict(),
-                     "contact_note": _contact_note(choice), **moved.to_dict(), **sw.to_dict()})
+                     "contact_note": _contact_note(choice), **moved.to_dict(), **sw.to_dict(),
+                     "force_levels_source": levels_source})
         return
     tab = Table(title=f"{kind} sweep, {fm.name} (simulated), m = {car.mass_kg:.6g} kg")
     for c in ("F0 [N]", "f [Hz]", "x [um]", "slope [N/um]", "area [uJ]", "drift [um]",
@@ -576,6 +600,7 @@ def sweep(
     out.print(tab)
     out.print(escape(f"mass m = {car.mass_kg:.6g} kg: {moved.source}"))
     out.print(escape(choice.line()))
+    out.print(escape(f"force levels: {levels_source}"))
     _warn_gross_sliding(fm, [lp.force_amplitude_n for lp in sw.loops])
     err_um = max(lp.disp_error_estimate_m for lp in sw.loops) * 1e6
     out.print(f"estimated integration error (runs at dt vs dt/2): at most {err_um:.3g} um")
@@ -730,7 +755,10 @@ def fit(
 def first_mode(
     model: Optional[str] = typer.Option(None, "--model", "-m", help=_model_help("maxwell-slip")),
     param: Optional[List[str]] = typer.Option(None, "--param", "-p", help=PARAM_HELP),
-    forces: str = typer.Option("0.1,0.2,0.5,1,2,3,4,4.5", "--forces", help="Force amplitudes [N]."),
+    forces: Optional[str] = typer.Option(None, "--forces", help="Force amplitudes [N], comma-separated (default: "
+                                         "for a --case's [friction] model 5, 15, 35, 60 and 90 % of its break-away "
+                                         "force, as the report takes them, else the paper's "
+                                         "0.1,0.2,0.5,1,2,3,4,4.5)."),
     mass: Optional[str] = typer.Option(None, "--mass", help=MASS_HELP),
     case: Optional[str] = typer.Option(None, "--case", help=CASE_HELP),
     check: bool = typer.Option(False, "--check", help="Check the describing function's resonance against "
@@ -750,24 +778,28 @@ def first_mode(
     choice = choose_friction(model, param, case, case_obj, "maxwell-slip")
     fm = choice.model
     car = F.Carriage(m_kg)
-    levels = _list(forces, "force", "--forces")
+    levels, levels_source = _force_levels(forces, choice, PAPER_FIRST_MODE_FORCES)
     plot = _out_path(plot, force, "--plot")
     prog, cb = _progress(2 * len(levels), "first mode")
     with prog, options_for_fields({"carriage.mass_kg": "--mass", "force_amplitudes_n": "--forces"}):
         # the defaults are the paper's carriage and fitted contact: only then is the curve the paper's case
         paper = not param and model in (None, "maxwell-slip") and mass is None and case is None
-        curve = first_mode_vs_force(fm, levels, carriage=car, progress=cb, case_name="yi2007" if paper else "")
+        curve = first_mode_vs_force(fm, levels, carriage=car, progress=cb,
+                                    case_name="yi2007" if paper else (case or ""))
     checks = None
     if check:
         with err.status("checking against time-domain simulation"):
             checks = check_resonance(fm, curve, carriage=car)
     _say(mass_note)
     if plot:
-        save_figure(curve.plot(), plot, force, **_FIGURE)
+        # the figure shows the paper's measured values beside the paper's set-up alone, not beside another
+        # model on the paper's carriage (--case yi2007 with --param)
+        shown = curve if paper else dataclasses.replace(curve, case_name="")
+        save_figure(shown.plot(), plot, force, **_FIGURE)
     if json_out:
         _print_json({"model_parameters": fm.to_dict(), "friction_source": choice.to_dict(),
                      "contact_note": _contact_note(choice), **moved.to_dict(), **curve.to_dict(),
-                     "time_domain_check": checks})
+                     "force_levels_source": levels_source, "time_domain_check": checks})
         return
     small = f"small amplitude {curve.small_amplitude_freq_hz:.4g} Hz" \
         if math.isfinite(curve.small_amplitude_freq_hz) else "no small-amplitude mode: see the note"
@@ -780,6 +812,7 @@ def first_mode(
     out.print(tab)
     out.print(escape(f"mass m = {car.mass_kg:.6g} kg: {moved.source}"))
     out.print(escape(choice.line()))
+    out.print(escape(f"force levels: {levels_source}"))
     _warn_gross_sliding(fm, list(curve.force_amplitudes_n))
     if checks is not None:
         ct = Table(title="describing function vs time-domain simulation (first mode where the in-phase "

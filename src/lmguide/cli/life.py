@@ -121,8 +121,15 @@ def life(
         u.add_row("ball loads", f"{cl.ball_equivalent_n:.4g}", _km(cl.ball_life_m, cl, "ball_life_m"),
                   _h(cl.ball_life_h, cl.ball_life_m, cl, "ball"), _num(cl.ball_static_safety, "{:.3g}"))
         console.print(u)
-        notes = dict.fromkeys(n for lc in cl.cases for n in lc.vendor.notes)
-        for n in [*notes, *cl.reasons]:
+        if cl.derived_ratings:
+            console.print("  derived moment ratings (not in the ratings; a dynamic one enters the vendor P, a static "
+                          "one P0):")
+        for d, names in cl.derived_ratings:
+            used = ("all load cases" if len(names) == len(cl.cases) and len(names) > 1
+                    else f"load case{'s' * (len(names) > 1)} {', '.join(names)}")
+            console.print(f"  - {d.symbol} ({escape(d.name)}) = {d.formula} = {escape(d.inputs)} = "
+                          f"{d.value_nm:.4g} N m ({escape(used)})")
+        for n in cl.reasons:
             console.print(f"  - {escape(n)}")
         console.print("  vendor: P = |Fy| + |Fz| + C |Mx|/MC + C |My|/MA + C |Mz|/MB, fs = C0/P0; ball loads: "
                       "Lundberg-Palmgren per row calibrated on a downward load C, fs = (4200 MPa / p_max)^3")

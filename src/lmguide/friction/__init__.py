@@ -11,7 +11,8 @@ Models, each in its own module, behind one interface (:mod:`lmguide.friction.bas
 :func:`simulate` integrates a carriage (default 2.50 kg, the paper's Sec. 4.1) with one of them,
 driven by a force, a drive spring or a prescribed displacement (:mod:`lmguide.friction.waveforms`),
 with compiled (numba) exact-per-step friction updates. :mod:`lmguide.friction.ode` gives the same
-problems as ODEs for scipy's ``solve_ivp``, the independent reference.
+problems as ODEs for scipy's ``solve_ivp``, the independent reference. :func:`breakaway_force_levels`
+gives the force levels of a virtual test as shares of a model's break-away force.
 """
 
 from ..case.registry import FRICTION_MODELS
@@ -19,6 +20,7 @@ from .base import FrictionModel
 from .dahl import Dahl
 from .elastoplastic import Elastoplastic
 from .gms import GeneralizedMaxwellSlip
+from .levels import BREAKAWAY_SHARES, breakaway_force_levels
 from .lugre import CANUDAS_1995_TABLE_I, LuGre
 from .maxwell_slip import MaxwellSlip
 from .simulate import Carriage, SimulationResult, simulate
@@ -36,4 +38,4 @@ MODELS = FRICTION_MODELS
 
 __all__ = ["FrictionModel", "StaticFriction", "Dahl", "LuGre", "Elastoplastic", "MaxwellSlip",
            "GeneralizedMaxwellSlip", "CANUDAS_1995_TABLE_I", "Carriage", "SimulationResult", "simulate",
-           "Sine", "Ramp", "Samples", "stribeck_force", "MODELS"]
+           "Sine", "Ramp", "Samples", "stribeck_force", "MODELS", "BREAKAWAY_SHARES", "breakaway_force_levels"]

@@ -110,6 +110,16 @@ class CarriageLife:
         balls = [c.most_loaded for c in self.cases if c.most_loaded is not None]
         return max(balls, key=lambda b: b.load_n) if balls else None
 
+    @property
+    def derived_ratings(self) -> tuple:
+        """Each moment rating derived for the vendor loads of any load case (the ratings lacking it), once,
+        with the names of the load cases whose P or P0 it entered: ``((DerivedRating, (name, ...)), ...)``."""
+        used: dict = {}
+        for c in self.cases:
+            for d in c.vendor.derived:
+                used.setdefault(d.symbol, (d, []))[1].append(c.name)
+        return tuple((d, tuple(names)) for d, names in used.values())
+
     def to_dict(self) -> dict:
         km = lambda m: None if m is None else m / 1e3  # noqa: E731
         b = self.most_loaded
@@ -119,6 +129,8 @@ class CarriageLife:
                 "life_h": {"vendor": self.vendor_life_h, "ball_loads": self.ball_life_h},
                 "static_safety": {"vendor": self.vendor_static_safety, "ball_loads": self.ball_static_safety},
                 "most_loaded_ball": None if b is None else b.to_dict(),
+                "derived_moment_ratings": [{**d.to_dict(), "load_cases": list(names)}
+                                           for d, names in self.derived_ratings],
                 "reasons": list(self.reasons), "too_long": list(self.too_long), "warnings": list(self.warnings),
                 "load_cases": [c.to_dict() for c in self.cases]}
 

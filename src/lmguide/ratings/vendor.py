@@ -8,7 +8,9 @@ combined equivalent load; THK's equivalent load with the moment ratings):
 
 Assumptions: the carriage is rated equally in all directions (four-way equal load type); the loads act
 at the carriage centre (lmguide's case origin, the mass centre of block and payload, is taken as it);
-a dynamic moment rating the catalogue does not give is taken as ``M0 C / C0`` (stated in the result).
+a dynamic moment rating the catalogue does not give is taken as ``M0 C / C0``, and a static one as
+``M C0 / C``: each derived rating that enters P or P0 is returned as a :class:`DerivedRating` with its
+formula, its numbers and its value.
 """
 
 from __future__ import annotations
@@ -19,9 +21,40 @@ from ..case import ExternalLoad
 from ..errors import InputError
 from .load_ratings import LoadRatings
 
-__all__ = ["VendorLoads", "vendor_loads"]
+__all__ = ["DerivedRating", "VendorLoads", "vendor_loads"]
 
-_NAMES = (("pitching", "my", 4), ("yawing", "mz", 5), ("rolling", "mx", 3))
+#: (name, load component, index in ExternalLoad.vector, catalogue symbol) of each moment
+_NAMES = (("pitching", "my", 4, "MA"), ("yawing", "mz", 5, "MB"), ("rolling", "mx", 3, "MC"))
+
+
+@dataclass(frozen=True)
+class DerivedRating:
+    """A moment rating the ratings do not give, derived from the other one of its axis.
+
+    Attributes
+    ----------
+    symbol : "MA", "MB", "MC" (dynamic) or "MA0", "MB0", "MC0" (static)
+    name : e.g. "dynamic pitching moment rating"
+    formula : "MA0 C / C0" (a dynamic rating) or "MA C0 / C" (a static one)
+    inputs : the formula with its numbers, e.g. "600 N m x 38 kN / 52 kN"
+    value_nm : the derived rating [N m]
+    """
+
+    symbol: str
+    name: str
+    formula: str
+    inputs: str
+    value_nm: float
+
+    @property
+    def note(self) -> str:
+        """One line: the rating, its formula, its numbers and its value."""
+        return (f"{self.name} {self.symbol} = {self.formula} = {self.inputs} = {self.value_nm:.4g} N m, "
+                "not in the ratings")
+
+    def to_dict(self) -> dict:
+        return {"symbol": self.symbol, "name": self.name, "formula": self.formula, "inputs": self.inputs,
+                "value_nm": self.value_nm}
 
 
 @dataclass(frozen=True)
@@ -33,17 +66,23 @@ class VendorLoads:
     dynamic_n : equivalent dynamic load P [N] (for the life)
     static_n : equivalent static load P0 [N] (for fs)
     static_safety : fs = C0 / P0 [-]; None for a zero load
-    notes : assumptions that were needed (derived moment ratings)
+    derived : the :class:`DerivedRating` s that entered P or P0
     """
 
     dynamic_n: float
     static_n: float
     static_safety: float | None
-    notes: tuple = ()
+    derived: tuple = ()
+
+    @property
+    def notes(self) -> tuple:
+        """The assumptions that were needed, in words (one line per derived rating)."""
+        return tuple(d.note for d in self.derived)
 
     def to_dict(self) -> dict:
         return {"equivalent_dynamic_load_n": self.dynamic_n, "equivalent_static_load_n": self.static_n,
-                "static_safety": self.static_safety, "notes": list(self.notes)}
+                "static_safety": self.static_safety, "derived_ratings": [d.to_dict() for d in self.derived],
+                "notes": list(self.notes)}
 
 
 def vendor_loads(ratings: LoadRatings, load: ExternalLoad) -> VendorLoads:
@@ -51,8 +90,9 @@ def vendor_loads(ratings: LoadRatings, load: ExternalLoad) -> VendorLoads:
     v = load.vector
     p = abs(v[1]) + abs(v[2])
     p0 = p
-    notes = []
-    for (name, comp, i), m0, m in zip(_NAMES, ratings.static_moments_nm, ratings.dynamic_moments_nm):
+    derived = []
+    c, c0 = ratings.dynamic_n, ratings.static_n
+    for (name, comp, i, sym), m0, m in zip(_NAMES, ratings.static_moments_nm, ratings.dynamic_moments_nm):
         if v[i] == 0:
             continue
         if m0 is None and m is None:
@@ -60,12 +100,18 @@ def vendor_loads(ratings: LoadRatings, load: ExternalLoad) -> VendorLoads:
                              f"{name} moment rating; give ratings.static_{name}_moment (and {name}_moment)",
                              f"ratings.static_{name}_moment")
         if m0 is None:
-            m0 = m * ratings.static_n / ratings.dynamic_n
-            notes.append(f"static {name} moment rating taken as M C0 / C = {m0:.4g} N m (not in the catalogue data)")
+            m0 = m * c0 / c
+            derived.append(DerivedRating(f"{sym}0", f"static {name} moment rating", f"{sym} C0 / C",
+                                         f"{m:.4g} N m x {_kn(c0)} / {_kn(c)}", float(m0)))
         if m is None:
-            m = m0 * ratings.dynamic_n / ratings.static_n
-            notes.append(f"dynamic {name} moment rating taken as M0 C / C0 = {m:.4g} N m (not in the catalogue data)")
-        p += ratings.dynamic_n * abs(v[i]) / m
-        p0 += ratings.static_n * abs(v[i]) / m0
-    fs = float(ratings.static_n / p0) if p0 > 0 else None
-    return VendorLoads(float(p), float(p0), fs, tuple(notes))
+            m = m0 * c / c0
+            derived.append(DerivedRating(sym, f"dynamic {name} moment rating", f"{sym}0 C / C0",
+                                         f"{m0:.4g} N m x {_kn(c)} / {_kn(c0)}", float(m)))
+        p += c * abs(v[i]) / m
+        p0 += c0 * abs(v[i]) / m0
+    fs = float(c0 / p0) if p0 > 0 else None
+    return VendorLoads(float(p), float(p0), fs, tuple(derived))
+
+
+def _kn(f: float) -> str:
+    return f"{f / 1e3:.4g} kN"
