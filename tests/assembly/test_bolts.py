@@ -71,6 +71,15 @@ def test_bad_bolt_inputs_are_refused_by_name(args, field):
         bolted_joint_stiffness(*args, e_bolt_pa=E, e_rail_pa=E, e_base_pa=E, field="axis.rails[0].bolt_size")
 
 
+def test_a_clamped_part_narrower_than_the_hole_is_named_by_the_field_it_came_from():
+    # D_A is the foot width or the bolt pitch where smaller: the refusal names the one given
+    m8_hole = 9e-3  # ISO 273, medium series
+    for outer, field in ((None, "foot_width"), ("axis.rails[0].bolt_pitch", "bolt_pitch")):
+        with pytest.raises(LmguideError, match=rf"^axis\.rails\[0\]\.{field}: got 8 mm; .*\(9 mm"):
+            bolted_joint_stiffness("M8", 12e-3, m8_hole - 1e-3, e_bolt_pa=E, e_rail_pa=E, e_base_pa=E,
+                                   field="axis.rails[0].bolt_size", outer_field=outer)
+
+
 def _axis_text(rail_bolts: str) -> str:
     from importlib import resources
 

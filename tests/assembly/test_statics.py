@@ -140,11 +140,16 @@ def test_drive_carries_the_axial_load():
 
 def test_x_free_without_drive_is_allowed_but_an_x_load_is_refused():
     d = axis_dict(points={"tool": ["0 mm", "0 mm", "100 mm"]},
-                  load_cases=[{"name": "feed", "forces": [{"point": "tool", "force": ["500 N", "0 N", "0 N"]}]}])
+                  load_cases=[{"name": "feed", "forces": [{"point": "tool", "force": ["0 N", "0 N", "-500 N"]}]}])
     axis = axis_from_case(load(d))
     assert solve_axis_load(axis, np.zeros(6)).displacement[0] == 0.0
-    with pytest.raises(InputError, match="axis.drive"):
-        solve_axis(axis)
+    with pytest.raises(InputError, match="axis.drive"):  # an x load given to the solve itself
+        solve_axis_load(axis, [500.0, 0, 0, 0, 0, 0])
+    # a load case with an x load is refused when it is solved, naming the force that gives it
+    d["axis"]["load_cases"][0]["forces"][0]["force"] = ["500 N", "0 N", "0 N"]
+    axis = axis_from_case(load(d))
+    with pytest.raises(CaseError, match=r"^axis\.load_cases\[0\]\.forces\[0\]\.force: .*500 N.*axis\.drive"):
+        solve_axis(axis, "feed")
 
 
 def test_carriage_off_its_rail_is_refused():

@@ -263,7 +263,8 @@ def test_the_life_chart_starts_below_the_shortest_life():
 
 def test_every_friction_loop_can_be_seen_alone(friction_case_file):
     from lmguide.report.page import Figure
-    from lmguide.report.sections.friction import FORCE_SHARES, render
+    from lmguide.friction.levels import BREAKAWAY_SHARES as FORCE_SHARES
+    from lmguide.report.sections.friction import render
 
     fig = next(i.figure for i in render(ReportContext(load_case(friction_case_file))).items if isinstance(i, Figure))
     amps = [float(t.name.split("=")[1].split()[0]) for t in fig.data]

@@ -8,7 +8,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ..ballset.allowed_load import components_text, within_limits
-from .description import Axis, LoadCase
+from .description import Axis, LoadCase, x_load_error
 from .statics import AxisStatics, solve_axis_load
 
 __all__ = ["solve_axis_within_limits", "solve_load_case_within_limits"]
@@ -34,6 +34,9 @@ def solve_load_case_within_limits(axis: Axis, load_case=None, *, balls=None) -> 
     validity limit the refusal names the load case's table (``axis.load_cases[i]``) and the largest part of
     it that is valid."""
     lc = load_case if isinstance(load_case, LoadCase) else axis.load_case(load_case)
+    err = x_load_error(axis, lc)  # an x push without a drive, named by the load case's entry
+    if err is not None:
+        raise err
     i = next((k for k, c in enumerate(axis.load_cases) if c.name == lc.name), None)
     field = f"axis.load_cases[{i}]" if i is not None else "load_case"
 

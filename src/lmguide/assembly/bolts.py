@@ -106,7 +106,8 @@ def _part_resilience(d_w: float, d_h: float, l_k: float, d_a: float, e_part: flo
 
 
 def bolted_joint_stiffness(bolt: str, clamp_length_m: float, outer_diameter_m: float, *, e_bolt_pa: float,
-                           e_rail_pa: float, e_base_pa: float, field: str = "bolt_size") -> BoltedJointStiffness:
+                           e_rail_pa: float, e_base_pa: float, field: str = "bolt_size",
+                           outer_field: str | None = None) -> BoltedJointStiffness:
     """Normal stiffness of one rail bolt's joint by VDI 2230-1 (see the module docstring).
 
     Parameters
@@ -116,6 +117,9 @@ def bolted_joint_stiffness(bolt: str, clamp_length_m: float, outer_diameter_m: f
     outer_diameter_m : D_A, the rail foot's width (or the bolt pitch where smaller) [m]
     e_bolt_pa, e_rail_pa, e_base_pa : Young's moduli of the bolt, the rail (clamped part) and the base
         (tapped thread) [Pa]
+    field : the bolt size's field; the clamped length's and the foot width's are its siblings
+    outer_field : the field ``outer_diameter_m`` was taken from (default the foot width's; the bolt pitch's
+        where that is the smaller)
     """
     if bolt not in BOLT_SIZES:
         from ..errors import unknown_name
@@ -127,8 +131,10 @@ def bolted_joint_stiffness(bolt: str, clamp_length_m: float, outer_diameter_m: f
         raise CaseError(f"got {clamp_length_m * 1e3:.6g} mm; expected a clamped length from 0.2 d to 20 d of the "
                         f"{bolt} bolt ({0.2 * b.d_m * 1e3:.3g} to {20 * b.d_m * 1e3:.3g} mm)", base + "bolt_clamp_length")
     if not (math.isfinite(outer_diameter_m) and outer_diameter_m > b.hole_m):
-        raise CaseError(f"got {outer_diameter_m * 1e3:.6g} mm; the rail foot must be wider than the {bolt} bolt's "
-                        f"hole ({b.hole_m * 1e3:.3g} mm)", base + "foot_width")
+        raise CaseError(f"got {outer_diameter_m * 1e3:.6g} mm; expected more than the {bolt} bolt's hole "
+                        f"({b.hole_m * 1e3:.3g} mm, ISO 273): the clamped part around the hole (the rail foot's width, "
+                        "or the bolt pitch where smaller) must be wider than the hole",
+                        outer_field if outer_field is not None else base + "foot_width")
     ds = _bolt_resilience(b, clamp_length_m, e_bolt_pa, e_base_pa)
     dp, t, form = _part_resilience(b.head_m, b.hole_m, clamp_length_m, outer_diameter_m, e_rail_pa)
     return BoltedJointStiffness(b, clamp_length_m, outer_diameter_m, t, ds, dp, 1 / ds + 1 / dp, form)

@@ -22,7 +22,8 @@ from ..case import STEEL, Case, Material, RigidBody
 from ..errors import CaseError
 
 __all__ = ["Rail", "Carriage", "Drive", "PointLoad", "LoadCase", "Axis", "axis_from_case", "lever_to_point",
-           "MASS_CENTRE", "axis_derived_values", "axis_description_rows"]
+           "MASS_CENTRE", "axis_derived_values", "axis_description_rows", "x_load_unbalanced", "x_load_error",
+           "check_x_loads"]
 
 #: The name of the moving body's mass centre as a load point.
 MASS_CENTRE = "mass_centre"
@@ -273,6 +274,46 @@ def _check_layout(axis: Axis) -> None:
         spans.append((c.rail, lo, hi, c.name))
 
 
+def x_load_unbalanced(f_ext) -> bool:
+    """Whether the generalized load ``f_ext`` (6,) [N, N m] pushes along x by more than round-off of its
+    largest component (1e-9 of it, at least of 1 N): a load a table free along x (no drive) cannot carry."""
+    f = np.asarray(f_ext, dtype=float)
+    return bool(abs(f[0]) > 1e-9 * max(float(np.abs(f).max()), 1.0))
+
+
+def x_load_error(axis: Axis, lc: LoadCase) -> CaseError | None:
+    """Without a drive the table is free along x: the error for the load case ``lc`` of ``axis`` if it pushes
+    along x, naming the entry of the load case that gives the largest x part; None where it does not (or the
+    axis has a drive)."""
+    if axis.drive is None:
+        f = axis.generalized_load(lc)
+        if x_load_unbalanced(f):
+            i = next((k for k, x in enumerate(axis.load_cases) if x is lc or x.name == lc.name), None)
+            where = f"axis.load_cases[{i}]" if i is not None else f"load case {lc.name!r}"
+            m = axis.mass_kg
+            parts = [(f"{where}.forces[{j}].force", pl.force_n[0], f"got ({', '.join(f'{c:.6g}' for c in pl.force_n)}) N "
+                      f"at point {pl.point!r}, x {pl.force_n[0]:.6g} N") for j, pl in enumerate(lc.forces)]
+            for key, a, sign in (("gravity", lc.gravity_m_s2, 1.0), ("acceleration", lc.acceleration_m_s2, -1.0)):
+                if a is not None:
+                    what = "m g_x" if key == "gravity" else "-m a_x"
+                    parts.append((f"{where}.{key}", sign * m * a[0], f"got x {a[0]:.6g} m/s^2: an x load {what} = "
+                                  f"{sign * m * a[0]:.6g} N on the moving mass of {m:.6g} kg"))
+            field, _, got = max(parts, key=lambda p: abs(p[1]))
+            return CaseError(f"{got}; load case {lc.name!r} pushes the table along x ({f[0]:.6g} N in all), but x is "
+                             "free without a drive: add [axis.drive] (the feed drive's position and axial stiffness) "
+                             "to carry it, or leave x out of the load case", field)
+    return None
+
+
+def check_x_loads(axis: Axis) -> None:
+    """Refuse the first load case of ``axis`` that pushes along x without a drive (:func:`x_load_error`); each
+    load case is also refused on its own when it is solved (the others stay solvable)."""
+    for lc in axis.load_cases:
+        err = x_load_error(axis, lc)
+        if err is not None:
+            raise err
+
+
 def _rail(v, index: int) -> Rail:
     length = v["length"]
     x0 = v["x_start"] if v["x_start"] is not None else -length / 2
@@ -281,11 +322,14 @@ def _rail(v, index: int) -> Rail:
     if v["bolt_size"] is not None:
         from .bolts import bolted_joint_stiffness
 
-        width = v["foot_width"] if v["bolt_pitch"] is None else min(v["foot_width"], v["bolt_pitch"])
+        # D_A: the foot's width, or the bolt pitch where smaller (a neighbouring bolt's cone bounds this one's)
+        pitch_bounds = v["bolt_pitch"] is not None and v["bolt_pitch"] < v["foot_width"]
+        width = v["bolt_pitch"] if pitch_bounds else v["foot_width"]
         base = v["base_material"] if v["base_material"] is not None else STEEL
         joint = bolted_joint_stiffness(v["bolt_size"], v["bolt_clamp_length"], width, e_bolt_pa=STEEL.youngs_modulus,
                                        e_rail_pa=material.youngs_modulus, e_base_pa=base.youngs_modulus,
-                                       field=f"axis.rails[{index}].bolt_size")
+                                       field=f"axis.rails[{index}].bolt_size",
+                                       outer_field=f"axis.rails[{index}].bolt_pitch" if pitch_bounds else None)
         k_normal = joint.stiffness_n_per_m
     return Rail(
         name=v["name"], y_m=v["y"], z_m=v["z"], length_m=length, x_start_m=x0, model=v["model"],
@@ -305,7 +349,8 @@ def axis_from_case(case: Case) -> Axis:
     Raises
     ------
     CaseError
-        A carriage beyond the end of its rail, or two carriages overlapping on one rail.
+        A carriage beyond the end of its rail, or two carriages overlapping on one rail (a load case
+        that pushes along x without a drive is refused when it is solved, and by :func:`check_x_loads`).
     """
     from ..case.sections.axis import carriage_type_cases, read_table_body
 

@@ -24,7 +24,8 @@ import scipy.sparse as sp
 from ..errors import CaseError
 from .description import Rail
 
-__all__ = ["RailBeam", "rail_beam", "groove_motion_map", "bolt_positions", "estimate_rails", "NODE_DOFS"]
+__all__ = ["RailBeam", "rail_beam", "groove_motion_map", "bolt_positions", "estimate_rails", "estimate_axis_rails",
+           "NODE_DOFS"]
 
 #: The coordinates of each node, in order.
 NODE_DOFS = ("v", "w", "tx", "dv/dx", "dw/dx")
@@ -62,13 +63,17 @@ class RailBeam:
                 f"{self.rail.bolt_pitch_m * 1e3:.4g} mm)")
 
 
-def bolt_positions(rail: Rail) -> np.ndarray:
-    """x of the bolts: every ``bolt_pitch`` from half a pitch after the rail's first end [m]."""
+def bolt_positions(rail: Rail, field: str = "bolt_pitch") -> np.ndarray:
+    """x of the bolts: every ``bolt_pitch`` from half a pitch after the rail's first end [m].
+
+    A case file's rails are refused a pitch longer than the rail when read (``axis.rails[i].bolt_pitch``);
+    ``field`` names the pitch of a rail built otherwise.
+    """
     p = rail.bolt_pitch_m
     n = int(np.floor(rail.length_m / p + 1e-9))
     if n < 1:
-        raise CaseError(f"got {p * 1e3:.6g} mm; the rail of {rail.length_m * 1e3:.6g} mm holds no bolt at this pitch",
-                        f"axis.rails[{rail.name}].bolt_pitch")
+        raise CaseError(f"got {p * 1e3:.6g} mm; expected at most the rail's length ({rail.length_m * 1e3:.6g} mm): "
+                        f"rail {rail.name!r} holds no bolt at this pitch", field)
     first = rail.x_start_m + (rail.length_m - (n - 1) * p) / 2
     return first + p * np.arange(n)
 
@@ -90,6 +95,19 @@ def estimate_rails(rails, balls_per_rail):
                     SECONDS_PER_RAIL_DOF * sum(n),
                     "the bolt pitch: a larger one (one rail node per bolt)",
                     basis="measured per rail coordinate, see lmguide.assembly.rail.BYTES_PER_RAIL_DOF")
+
+
+def estimate_axis_rails(axis):
+    """:func:`estimate_rails` of the elastic rails of ``axis`` (a node per bolt and per ball of the carriages on
+    each) with the field of the finest bolt pitch, ``axis.rails[i].bolt_pitch``; ``None`` where every rail is
+    rigid. No matrix is built: this is the size check a solve makes before its work."""
+    beam = [(i, r) for i, r in enumerate(axis.rails) if r.model == "beam"]
+    if not beam:
+        return None
+    balls = [sum(sum(len(row.ball_x) for row in axis.carriage_type(c).rows) for c in axis.carriages
+                 if c.rail == r.name) for _, r in beam]
+    finest = min(beam, key=lambda ir: ir[1].bolt_pitch_m)[0]
+    return estimate_rails([r for _, r in beam], balls), f"axis.rails[{finest}].bolt_pitch"
 
 
 def _bending(EI: float, phi: float, L: float) -> np.ndarray:

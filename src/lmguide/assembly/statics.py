@@ -35,7 +35,7 @@ from ..ballset.support import opening_direction, pulling_direction
 from ..contact.validity import soft_limits_past
 from ..errors import ConvergenceError, InputError
 from .balls import DOF_NAMES, AxisBalls, axis_balls
-from .description import Axis, LoadCase, lever_to_point
+from .description import Axis, LoadCase, lever_to_point, x_load_error, x_load_unbalanced
 from .rounding import ball_motion, load_scaled_reference, rounding_floor
 
 __all__ = ["CarriageLoad", "AxisStatics", "solve_axis", "solve_axis_load", "prepare"]
@@ -307,7 +307,7 @@ def solve_axis_load(axis: Axis, f_ext, *, balls: AxisBalls | None = None, name: 
     """
     ab = prepare(axis, tol) if balls is None or balls.preload_displacement is None else balls
     f_ext = np.asarray(f_ext, dtype=float)
-    if axis.drive is None and abs(f_ext[0]) > 1e-9 * max(np.abs(f_ext).max(), 1.0):
+    if axis.drive is None and x_load_unbalanced(f_ext):
         raise InputError(f"the load ({_load_text(f_ext)}) pushes the table along x ({f_ext[0]:.6g} N) but x is free: "
                          "give [axis.drive] (the feed drive's axial stiffness) to carry it", "axis.drive")
     dropped = ()
@@ -518,6 +518,9 @@ def solve_axis(axis: Axis, load_case: LoadCase | str | None = None, *, balls: Ax
         contact ellipse, pressure: :mod:`lmguide.contact.validity`).
     """
     lc = load_case if isinstance(load_case, LoadCase) else axis.load_case(load_case)
+    err = x_load_error(axis, lc)
+    if err is not None:
+        raise err
     return solve_axis_load(axis, axis.generalized_load(lc), balls=balls, name=lc.name, tol=tol, max_iter=max_iter)
 
 

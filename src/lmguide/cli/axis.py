@@ -38,10 +38,11 @@ def _vector_text(v) -> str:
 
 
 def _unused_fields(case) -> tuple[str, ...]:
-    """The case's fields that are read but not used (beam-rail fields of a rigid rail), as warnings."""
-    from ..case.sections.axis import unused_rail_fields
+    """The warnings of the case's rails: fields read but not used (beam-rail fields of a rigid rail) and
+    implausibly fine bolt pitches (:func:`lmguide.case.sections.axis.rail_warnings`)."""
+    from ..case.sections.axis import rail_warnings
 
-    return unused_rail_fields(case.sections.get("axis"))
+    return rail_warnings(case.sections.get("axis"))
 
 
 def _default_point(axis) -> str:

@@ -38,6 +38,24 @@ def _axis_of(c):
     return axis_from_case(c)
 
 
+def _check_axis(axis) -> None:
+    """The checks an axis solve makes before its work, none of which builds a stiffness matrix: reading the axis
+    (:func:`~lmguide.assembly.axis_from_case`: the layout), a load case along x without a drive
+    (:func:`~lmguide.assembly.description.check_x_loads`), the balls' support of
+    every direction but x (:func:`~lmguide.assembly.axis_balls`) and the elastic rails' size against this machine
+    (:func:`~lmguide.assembly.rail.estimate_axis_rails`)."""
+    from ..assembly import axis_balls
+    from ..assembly.description import check_x_loads
+    from ..assembly.rail import estimate_axis_rails
+    from ..budget import check_estimate
+
+    check_x_loads(axis)
+    axis_balls(axis)
+    rails = estimate_axis_rails(axis)
+    if rails is not None:
+        check_estimate(*rails)
+
+
 def _describe(c):
     """The case's description; an axis case's with the axis's derived quantities
     (:func:`lmguide.assembly.description.axis_description_rows`) after the carriage type's."""
@@ -85,16 +103,18 @@ def cases_check(case: str = typer.Argument(..., help=CASE_ARG),
                 json_out: bool = typer.Option(False, "--json", help="Print as JSON.")):
     """Validate a case file and say what each of its sections will be used for."""
     from ..case.describe import describe_case
-    from ..case.sections.axis import unused_rail_fields
+    from ..case.sections.axis import rail_warnings
     from .core import print_warnings
 
     c = resolve_case(case)
     d = describe_case(c)
     axis = _axis_of(c)
-    unused = unused_rail_fields(c.sections.get("axis"))  # read, valid, but without effect
-    print_warnings(unused)
+    if axis is not None:
+        _check_axis(axis)
+    warnings = rail_warnings(c.sections.get("axis"))  # read and valid, but without effect or implausible
+    print_warnings(warnings)
     if json_out:
-        out = {"case": c.name, "valid": True, "sections": d.to_dict()["sections"], "warnings": list(unused)}
+        out = {"case": c.name, "valid": True, "sections": d.to_dict()["sections"], "warnings": list(warnings)}
         if axis is not None:
             out["axis"] = {"carriages": len(axis.carriages), "rails": len(axis.rails),
                            "table_mass_kg": None if axis.table is None else axis.table.mass,

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..case import Case
-from ..errors import InputError
+from ..errors import ConvergenceError, InputError
 from .carriage import single_carriage_life
 from .duty import DutyCycle
 from .from_case import ratings_from_case
@@ -73,7 +73,7 @@ def life_summary(case: Case, duty: DutyCycle | None = None) -> LifeSummary:
     try:
         if q0 > 0:
             pre = preload_state(case, q0)
-    except InputError as exc:
+    except (InputError, ConvergenceError) as exc:  # no zero-load equilibrium: the preload force is then a note
         notes.append(f"preload force: {exc}")
     classes: tuple[PreloadClass, ...] = ()
     spec = case.sections["ratings"]["preload_classes"] if "ratings" in case.sections else None

@@ -46,7 +46,8 @@ from ..schema import REQUIRED, Field, Section, register_section
 from .guide import BODY
 
 __all__ = ["AXIS", "SOLID_TABLE", "BEAM_FIELDS", "carriage_type_cases", "read_table_body", "read_table_boxes",
-           "unused_rail_fields"]
+           "unused_rail_fields", "bolt_pitch_warnings", "rail_warnings", "PLAUSIBLE_PITCH_HEADS",
+           "PLAUSIBLE_PITCH_M"]
 
 RAIL_MODELS = ("rigid", "beam")
 
@@ -55,6 +56,14 @@ RAIL_MODELS = ("rigid", "beam")
 BEAM_FIELDS = ("area", "iy", "iz", "j", "centroid_depth", "bolt_pitch", "bolt_normal_stiffness", "bolt_size",
                "bolt_clamp_length", "foot_width", "base_material", "bolt_shear_stiffness",
                "bolt_rotational_stiffness")
+
+#: Bolt pitch, in head diameters of the rail's bolt, below which a pitch is warned of as implausible: assumed
+#: (profile rails are commonly bolted every 40 to 150 mm, several head diameters apart).
+PLAUSIBLE_PITCH_HEADS = 3.0
+#: Bolt pitch [m] below which a rail whose bolt is not named (a bolt_normal_stiffness given) is warned of:
+#: assumed, as above, with no bolt size to derive a bound from.
+PLAUSIBLE_PITCH_M = 10e-3
+
 
 RAILS = Section("rails", "A rail fixed to the base; the carriages ride on its line (y, z).", array=True, fields=(
     Field("name", "text", default=REQUIRED, doc="name the carriages refer to"),
@@ -75,7 +84,9 @@ RAILS = Section("rails", "A rail fixed to the base; the carriages ride on its li
           doc="torsion constant [m^4]"),
     Field("centroid_depth", "quantity", "length", 0.0,
           doc="depth of the section's shear centre below the carriages' reference line [m]"),
-    Field("bolt_pitch", "quantity", "length", None, minimum=0.0, open_bounds=True, doc="bolt spacing [m]"),
+    Field("bolt_pitch", "quantity", "length", None, minimum=0.0, open_bounds=True,
+          doc="bolt spacing [m]: at most the rail's length, and with bolt_size at least the bolt's head diameter "
+              "(ISO 4762 d_k); warned below 3 head diameters, or below 10 mm without bolt_size (assumed bounds)"),
     Field("bolt_normal_stiffness", "quantity", "stiffness", None, minimum=0.0, open_bounds=True,
           doc="vertical stiffness of one bolted joint [N/m]; or leave it out and give bolt_size, "
               "bolt_clamp_length and foot_width for a VDI 2230 estimate"),
@@ -178,6 +189,27 @@ def _named(items, what: str, path: str) -> None:
         raise CaseError(f"got {what} names {given!r}; each {what} needs its own name", path)
 
 
+def _bolts_on(r) -> int:
+    """The number of bolts of the rail ``r`` (read values) at its ``bolt_pitch``: one every pitch, centred."""
+    return int(np.floor(r["length"] / r["bolt_pitch"] + 1e-9))
+
+
+def _check_bolt_pitch(r, i: int) -> None:
+    """Refuse a bolt pitch no bolt can have: longer than a beam rail (no bolt on it), or, with a named bolt,
+    closer than the bolt's head diameter (neighbouring heads would overlap)."""
+    if r["bolt_pitch"] is None:
+        return
+    p, field = r["bolt_pitch"], f"axis.rails[{i}].bolt_pitch"
+    if r["model"] == "beam" and _bolts_on(r) < 1:
+        raise CaseError(f"got {p * 1e3:.6g} mm; expected at most the rail's length ({r['length'] * 1e3:.6g} mm): "
+                        f"rail {r['name']!r} holds no bolt at this pitch", field)
+    if r["bolt_size"] is not None and r["bolt_size"] in BOLT_SIZES:
+        b = BOLT_SIZES[r["bolt_size"]]
+        if p < b.head_m * (1 - 1e-9):  # the head diameter itself, as given in mm, allowed
+            raise CaseError(f"got {p * 1e3:.6g} mm; expected at least the {b.name} bolt's head diameter "
+                            f"({b.head_m * 1e3:.3g} mm, ISO 4762 d_k): closer bolts' heads would overlap", field)
+
+
 def _check(v) -> None:
     rails = [r["name"] for r in v["rails"]]
     _named(v["rails"], "rail", "axis.rails")
@@ -209,6 +241,7 @@ def _check(v) -> None:
                     raise CaseError("missing; a rail with model = 'beam' needs area, iy, iz, j, bolt_pitch, "
                                     "bolt_normal_stiffness (or bolt_size, bolt_clamp_length and foot_width for a "
                                     "VDI 2230 estimate) and bolt_shear_stiffness", f"axis.rails[{i}].{key}")
+        _check_bolt_pitch(r, i)
     points = set(v["points"] or {})
     if "mass_centre" in points:
         at = ", ".join(f"{x * 1e3:.4g} mm" for x in v["points"]["mass_centre"])
@@ -261,6 +294,38 @@ def unused_rail_fields(values) -> tuple[str, ...]:
             out.append(f"axis.rails[{i}] ({r['name']!r}): {', '.join(given)} given but unused: the rail's model is "
                        "rigid (the default); set model = 'beam' to use them, or model = 'rigid' to say so")
     return tuple(out)
+
+
+def bolt_pitch_warnings(values) -> tuple[str, ...]:
+    """One line for each beam rail of ``values`` (the read ``[axis]``) whose bolt pitch is possible but
+    implausibly fine: below :data:`PLAUSIBLE_PITCH_HEADS` head diameters of its named bolt, or below
+    :data:`PLAUSIBLE_PITCH_M` where the bolt is not named. Each bolt is a rail node, so such a pitch also
+    costs time."""
+    out = []
+    for i, r in enumerate(values["rails"] if values is not None else ()):
+        if r["model"] != "beam" or r["bolt_pitch"] is None:
+            continue
+        b = BOLT_SIZES.get(r["bolt_size"]) if r["bolt_size"] is not None else None
+        if b is not None:
+            bound = PLAUSIBLE_PITCH_HEADS * b.head_m
+            basis = (f"{PLAUSIBLE_PITCH_HEADS:g} head diameters of the {b.name} bolt, {bound * 1e3:.3g} mm: ISO 4762 "
+                     "d_k times an assumed factor")
+        else:
+            bound = PLAUSIBLE_PITCH_M
+            basis = f"{bound * 1e3:.3g} mm, assumed: no bolt_size is given to derive a bound from"
+        p = r["bolt_pitch"]
+        if p >= bound * (1 - 1e-9):  # the bound itself, as given in mm, not warned of
+            continue
+        out.append(f"axis.rails[{i}].bolt_pitch ({r['name']!r}): got {p * 1e3:.6g} mm, {_bolts_on(r):,} bolts on the "
+                   f"{r['length'] * 1e3:.6g} mm rail (a rail node each); profile rails are commonly bolted every 40 to "
+                   f"150 mm (warned below {basis}); check the value and its unit")
+    return tuple(out)
+
+
+def rail_warnings(values) -> tuple[str, ...]:
+    """The warnings of the rails of ``values`` (the read ``[axis]``) that reading them raises: beam fields
+    without effect (:func:`unused_rail_fields`) and implausibly fine bolt pitches (:func:`bolt_pitch_warnings`)."""
+    return unused_rail_fields(values) + bolt_pitch_warnings(values)
 
 
 def carriage_type_cases(values) -> dict:

@@ -7,12 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...errors import InputError
+from ...friction.levels import breakaway_force_levels
 from ..page import Absent, Figure, ReportSection, SectionContent, Table, Text
-
-#: Force levels of the tests, as shares of the model's break-away force (the paper's Fig. 9 spans 0.2 to 4.2 N
-#: of a 4.2 N break-away force).
-FORCE_SHARES = (0.05, 0.15, 0.35, 0.6, 0.9)
-
 
 def render(ctx) -> SectionContent:
     records = ctx.friction_records
@@ -29,7 +26,11 @@ def render(ctx) -> SectionContent:
     if model is None:
         absent = Absent(f"The [friction] table does not describe a model: {ctx.error('friction_model')}")
         return SectionContent((absent,) + (_records_items(ctx, records, None) if records else ()))
-    items = list(_model_items(ctx, model))
+    try:
+        items = list(_model_items(ctx, model))
+    except InputError as exc:  # a model without a break-away force to scale the test forces by
+        absent = Absent(f"No friction tests of the [friction] model: {exc}")
+        return SectionContent((absent,) + (_records_items(ctx, records, None) if records else ()))
     if records:
         items += _records_items(ctx, records, model)
     else:
@@ -50,7 +51,8 @@ def _model_items(ctx, model) -> list:
     mass = ctx.friction_mass
     carriage = Carriage(mass_kg=mass.mass_kg)
     f_break = float(model.breakaway_force_n)
-    forces = np.array(FORCE_SHARES) * f_break
+    # shares of the model's own break-away force, as `lmguide friction first-mode --case` takes them
+    forces = np.array(breakaway_force_levels(model))
     sweep = force_sweep(model, tuple(forces), 0.5, carriage=carriage, steps_per_cycle=2000)
     # the describing function on 16 amplitudes at 0.5 Hz, not refined at each resonance frequency: a light
     # computation for a report (`lmguide friction first-mode` refines it)
