@@ -121,8 +121,10 @@ def study(
                   + "".join(f"; {why}: {n:,}" for why, n in result.failures.items()))
     for text, n in result.soft_limits.items():
         console.print(f"validity warning (soft limit of the contact law): {text} in {n:,} designs")
-    t = Table(title="outputs over the designs (SI units)")
-    for col in ("output", "mean", "std", "1 %", "median", "99 %"):
+    t = Table(title="outputs over the designs (SI units)",
+              caption="designs: those with a value of the output / designs run (a design has none where it "
+                      "fails, or where it has no mode of that name); the statistics are over those alone")
+    for col in ("output", "designs", "mean", "std", "1 %", "median", "99 %"):
         t.add_column(col, justify="left" if col == "output" else "right")
 
     def shown(x, fmt):
@@ -130,7 +132,8 @@ def study(
 
     for o in result.outputs:
         q = o.quantiles
-        t.add_row(o.name, shown(o.mean, ".5g"), shown(o.std, ".3g"), shown(q.get(0.01), ".5g"),
+        t.add_row(o.name, f"{o.count:,}/{result.designs:,}", shown(o.mean, ".5g"), shown(o.std, ".3g"),
+                  shown(q.get(0.01), ".5g"),
                   shown(q.get(0.5), ".5g"), shown(q.get(0.99), ".5g"))
     console.print(t)
     if any(o.sobol_first for o in result.outputs):

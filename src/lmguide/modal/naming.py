@@ -26,6 +26,11 @@ For the coupled y-rx pair the height of the instantaneous roll axis is ``z_c = y
 (rotation ``rx`` about an axis at height ``z_c`` moves the mass centre by ``y = z_c rx``). The
 two modes of the pair have ``z_c1 z_c2 = -Jx / M`` (mass orthogonality), so one axis is below the
 mass centre and one above: that, not the frequency order, tells them apart.
+
+:func:`name_mode` names one shape by its dominant share, so two modes of one model can get the same
+name. :func:`unique_names` names a set of modes so that each name is used once: the one-to-one
+assignment of modes to names that maximises the sum of the shares (the axis's table uses it,
+:func:`lmguide.modal.axis.name_axis_modes`).
 """
 
 from __future__ import annotations
@@ -37,7 +42,7 @@ import numpy as np
 from ..case.model import rigid_mass_matrix
 
 __all__ = ["MODE_NAMES", "FREE_NAMES", "FREE_FREQUENCY_RATIO", "ModeName", "name_mode", "free_modes",
-           "rigid_mass_matrix"]
+           "unique_names", "rigid_mass_matrix"]
 
 #: The names lmguide gives to rigid-body modes, in the paper's order.
 MODE_NAMES = ("translation", "rolling", "yawing", "pitching", "bouncing", "high_rolling")
@@ -67,7 +72,8 @@ class ModeName:
         One of :data:`MODE_NAMES`, or of :data:`FREE_NAMES` for a zero-frequency mode.
     purity
         Share of the kinetic energy in the coordinates that define the name (0..1); the
-        coupled pair counts y and rx together.
+        coupled pair counts y and rx together (an axis's ``lateral`` and ``rolling`` count y and
+        rx alone, :func:`lmguide.modal.axis.name_axis_modes`).
     energy_fractions
         Kinetic-energy share of each coordinate ``(x, y, z, rx, ry, rz)``.
     roll_axis_height_m
@@ -129,3 +135,53 @@ def name_mode(shape, mass_matrix, free: bool = False) -> ModeName:
     else:
         purity = groups[best]
     return ModeName(best, float(purity), tuple(float(f) for f in frac), float(zc))
+
+
+def unique_names(shares, names, min_ratio: float = 0.0) -> tuple[str, ...]:
+    """One name per mode, each of ``names`` paired with one mode at most.
+
+    ``shares[i, j]`` is how much of mode ``i`` lies in the direction that ``names[j]`` stands for
+    (its kinetic-energy share). The modes and names are paired one to one so that the sum of the
+    paired shares is largest (the linear assignment problem, solved by
+    :func:`scipy.optimize.linear_sum_assignment`; Kuhn, "The Hungarian method for the assignment
+    problem", Naval Res. Logist. Q. 2 (1955) 83-97), a mode being paired only with a direction that
+    holds at least ``min_ratio`` of its largest share. A mode left unpaired (more modes than names, or
+    no allowed name free) is named after its largest share, numbered with the count of that name:
+    ``pitching_2``, ``pitching_3`` in the order of the modes.
+
+    The pairing assumes that the modes together span the directions, as a full set of rigid-body modes
+    does (their shares, for a diagonal mass matrix, sum to 1 in every direction as well as in every
+    mode, so some pairing has a share sum of at least 1): a name then marks the mode that carries more
+    of its direction than any other pairing would let it, not a pure motion. A strongly mixed mode can
+    get the name of a small share (with ``min_ratio`` 0); its share, the :class:`ModeName`'s purity,
+    says so.
+
+    Parameters
+    ----------
+    shares : (n_modes, n_names) array, each entry at least 0
+    names : the n_names names
+    min_ratio : a mode is paired only with a name whose share is at least this fraction of its largest
+
+    Returns
+    -------
+    tuple of n_modes names
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    S = np.asarray(shares, dtype=float).reshape(-1, len(names))
+    allowed = S >= min_ratio * S.max(axis=1, initial=0.0)[:, None]
+    # a forbidden pairing costs more than all shares together: as few as possible are made, then dropped
+    gain = np.where(allowed, S, -(1.0 + S.sum()))
+    out: list[str | None] = [None] * len(S)
+    for i, j in zip(*linear_sum_assignment(gain, maximize=True)):
+        if allowed[i, j]:
+            out[i] = names[j]
+    used = set(n for n in out if n is not None)
+    count: dict[str, int] = {}
+    for i, n in enumerate(out):
+        if n is None:
+            base = names[int(np.argmax(S[i]))]
+            count[base] = count.get(base, 1 if base in used else 0) + 1
+            out[i] = base if count[base] == 1 else f"{base}_{count[base]}"
+            used.add(base)
+    return tuple(out)

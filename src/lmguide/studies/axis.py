@@ -163,8 +163,10 @@ def axis_outputs(axis) -> tuple[dict[str, AxisOutput], dict[str, tuple[str, ...]
     ==================================  ====================================================================
     ``freq_<mode>_hz``                  the table's rigid-body mode named ``bouncing``, ``pitching``,
                                         ``rolling``, ``yawing``, ``lateral`` (or ``translation``, on the
-                                        drive) [Hz] (:func:`lmguide.modal.axis.axis_modes`), the lowest of
-                                        the name, NaN where no mode has it; group ``frequencies``
+                                        drive) [Hz] (:func:`lmguide.modal.axis.axis_modes`; a design's
+                                        modes are named together, each name once:
+                                        :func:`lmguide.modal.axis.name_axis_modes`), NaN where the design
+                                        has no mode of the name; group ``frequencies``
     ``k_<a>_<b>``                       tangent stiffness at the mass centre, a, b of x y z rx ry rz;
                                         groups ``stiffness_diagonal``, ``stiffness``
     ``displacement_<a>``                table motion at the mass centre at equilibrium; group ``displacement``

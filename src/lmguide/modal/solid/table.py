@@ -30,10 +30,16 @@ have no x resultant, so it carries no force).
 
 Modes. ``K = K_table + sum T_c^T K_c T_c`` (``K_c`` the carriage's ball tangent stiffness at the
 equilibrium, plus the drive's axial spring at its nut) and ``M = M_table + sum T_c^T M_c T_c``, solved
-as the carriage's solid model is (:func:`.eigen.lowest_modes`). A mode is named from its projection on
-the table's rigid motions (:func:`lmguide.modal.axis.name_axis_mode`: bouncing, pitching, rolling,
-yawing, lateral, translation) or ``flexible`` where that projection carries less than the flexible
-threshold of its kinetic energy.
+as the carriage's solid model is (:func:`.eigen.lowest_modes`). A mode is ``flexible`` where its
+projection on the table's rigid motions carries less than the flexible threshold of its kinetic energy,
+``rail`` where the rails carry half of it or more. The other (rigid-like) modes are named together from
+their projections, each name once (:func:`lmguide.modal.axis.name_axis_modes`: bouncing, pitching,
+rolling, yawing, lateral, translation), the pairing maximising the modes' kinetic-energy shares in the
+names' directions weighted by their rigidity; a rigid-like mode left over once every name is used is
+named after its largest share and numbered (``lateral_2``), so that no name is given twice. As the
+rigid-like modes need not be a full set of six, a mode is paired only with a direction holding at least
+half its largest share (:data:`lmguide.modal.axis.PARTIAL_SET_MIN_RATIO`), else numbered as well, and a
+name can be missing where no mode moves enough in its direction.
 
 Size. Before any meshing, the boxes' mesh is counted from its grid lines and its memory estimated
 (:func:`estimate_table`); one too large for this machine is refused with the smallest mesh size that fits.
@@ -58,7 +64,7 @@ from ...assembly.rounding import Stall, rounding_floor
 from ...assembly.statics import _result, judge_rounding, prepare, solve_axis
 from ...assembly.balls import reference_stiffness
 from ...assembly.elastic import condensed_stiffness, solve_elastic, tangent_blocks
-from ...case.sections.axis import unused_rail_fields
+from ...case.sections.axis import rail_warnings
 from ...ballset.forces import ball_state, ball_tangents, potential_energy
 from ...ballset.newton import step_at_rounding
 from ...errors import CaseError, ConvergenceError, InputError
@@ -75,7 +81,8 @@ from .settings import _length_unit
 from .size import DOF_BYTES, boxes_counts, node_count
 
 __all__ = ["TableSettings", "table_settings", "SolidTable", "build_solid_table", "SolidTableStatics",
-           "solve_solid_table", "solid_table_modes", "rigid_fit_rows", "estimate_table", "check_table_size"]
+           "solve_solid_table", "solid_table_modes", "rigid_fit_rows", "estimate_table", "check_table_size",
+           "coarse_table_warnings", "MIN_HEX8_THROUGH"]
 
 _DOF = ("x", "y", "z", "rx", "ry", "rz")
 
@@ -285,6 +292,54 @@ def _boxes(case) -> list[Box]:
     return out
 
 
+def _breaks(axis: Axis, s: TableSettings) -> dict:
+    """Grid lines the boxes' mesh takes through every carriage's mounting-face edges (x and y) [m]."""
+    origins = np.array([axis.carriage_origin(i) for i in range(len(axis.carriages))])
+    L, W = s.carriage_length_m, s.carriage_width_m
+    return {0: np.concatenate([origins[:, 0] - L / 2, origins[:, 0] + L / 2]),
+            1: np.concatenate([origins[:, 1] - W / 2, origins[:, 1] + W / 2])}
+
+
+#: Fewest 8-node bricks through a box's thinnest dimension before :func:`coarse_table_warnings` warns.
+MIN_HEX8_THROUGH = 2
+
+
+def coarse_table_warnings(boxes, s: TableSettings, breaks=None) -> list[str]:
+    """A warning for each box of the table meshed with fewer than :data:`MIN_HEX8_THROUGH` 8-node bricks
+    through its thinnest dimension.
+
+    The assumption: the table works in bending (a plate on its carriages under an overhanging load), and a
+    fully integrated 8-node brick cannot bend without shear strain (shear locking): with one brick through
+    the thickness the box reads far too stiff. Measured on the review's 3-carriage axis (a 500 x 550 x
+    40 mm aluminium plate with a 200 x 150 x 300 mm tower; ``lmguide equilibrium CASE --load-case cutting
+    --solid-table``, the case's ``mesh_size`` and ``element`` edited), the z compliance at the tool is
+    74.09 um/kN with 50 mm hex8 (one brick through the plate), 93.7 um/kN with 20 mm hex8 (two), 99.27
+    um/kN with 10 mm hex8 (four), 97.59 um/kN with 50 mm hex20 and 101.8 um/kN with 20 mm hex20: one
+    hex8 brick through is 27 % below the 20 mm hex20 compliance, two still 8 % (docs/solid-model.md). A
+    20- or 27-node brick bends within one element (50 mm hex20: 4 % below), so it is not warned of. Boxes
+    only: a mesh file's own elements are not checked.
+    """
+    if s.element != "hex8" or s.mesh_file is not None or not boxes:
+        return []
+    from .mesh import grid_lines
+
+    lines = grid_lines(boxes, s.mesh_size_m, 1, breaks)
+    out = []
+    for i, b in enumerate(boxes):
+        spans = [(b.x0, b.x1), (b.y0, b.y1), (b.z0, b.z1)]
+        k = int(np.argmin([hi - lo for lo, hi in spans]))
+        lo, hi = spans[k]
+        t = hi - lo
+        n = int(np.count_nonzero((lines[k] > lo + 1e-9 * t) & (lines[k] < hi + 1e-9 * t)))
+        if n < MIN_HEX8_THROUGH:
+            out.append(f"axis.table.boxes[{i}]: {n} hex8 brick{'s' if n != 1 else ''} through its thinnest dimension "
+                       f"({t * 1e3:.4g} mm along {'xyz'[k]}) at mesh size {s.mesh_size_m * 1e3:.4g} mm; 8-node "
+                       f"bricks are too stiff in bending with fewer than {MIN_HEX8_THROUGH} (shear locking), so the "
+                       "table reads too stiff (compliance too low, frequencies too high): give "
+                       f"axis.solid_table.mesh_size at most {t / MIN_HEX8_THROUGH * 1e3:.4g} mm, or element = \"hex20\"")
+    return out
+
+
 def _underside(mesh):
     """The mesh's surface faces facing down (outward normal within 8 deg of -z): their corner nodes (f, 4),
     areas (f,) and centres (f, 3)."""
@@ -346,8 +401,7 @@ def build_solid_table(axis: Axis, case, settings: TableSettings | None = None, *
     origins = np.array([axis.carriage_origin(i) for i in range(len(axis.carriages))])
     if s.mesh_file is None:
         boxes = _boxes(case)
-        breaks = {0: np.concatenate([origins[:, 0] - L / 2, origins[:, 0] + L / 2]),
-                  1: np.concatenate([origins[:, 1] - W / 2, origins[:, 1] + W / 2])}
+        breaks = _breaks(axis, s)
         check_table_size(boxes, s.mesh_size_m, s.element, breaks,
                          "mesh_size_m" if overrides.get("mesh_size_m") is not None else "axis.solid_table.mesh_size")
         mesh = boxes_mesh(boxes, s.mesh_size_m, s.material, breaks=breaks)
@@ -725,8 +779,8 @@ def solve_solid_table(axis: Axis, case, load_case=None, *, table: SolidTable | N
     Kn[np.ix_(active, active)] = np.linalg.inv(points["mass_centre"]["normal_compliance"][np.ix_(active, active)])
     pre_fit = points["mass_centre"]["displacement"] - points["mass_centre"]["deflection"]
     st = dataclasses.replace(st, stiffness_matrix=Kmc, normal_stiffness_matrix=Kn, preload_displacement=pre_fit,
-                             warnings=(st.warnings + unused_rail_fields(case.sections.get("axis"))
-                                       + _body_check(axis, tb)))
+                             warnings=(st.warnings + rail_warnings(case.sections.get("axis"))
+                                       + _body_check(axis, tb) + _mesh_check(axis, case, tb)))
     st = judge_rounding(st, rigid_ab, tol)
     timings = dict(tb.timings_s)
     timings["condensation"] = t_cond
@@ -763,6 +817,13 @@ def _body_check(axis: Axis, tb: SolidTable) -> tuple[str, ...]:
         return ()
     mass, centre, inertia = mass_properties(tb.M, tb.xyz, tb.node_dofs)
     return tuple(table_mismatch_warnings(mass, centre, inertia, axis.table, axis.table_centre_m))
+
+
+def _mesh_check(axis: Axis, case, tb: SolidTable) -> tuple[str, ...]:
+    """Where the boxes' mesh has too few 8-node bricks through a box (:func:`coarse_table_warnings`)."""
+    if tb.settings.mesh_file is not None:
+        return ()
+    return tuple(coarse_table_warnings(_boxes(case), tb.settings, _breaks(axis, tb.settings)))
 
 
 def _notes(axis, tb) -> tuple[str, ...]:
@@ -804,7 +865,7 @@ def solid_table_modes(axis: Axis, case, statics: SolidTableStatics | None = None
     springs : "tangent" (each ball's full tangent) or "normal" (linear springs along the contact normals)
     overrides : :class:`TableSettings` fields (``mesh_size_m``, ``element``, ``n_modes`` ...)
     """
-    from ..axis import name_axis_mode
+    from ..axis import PARTIAL_SET_MIN_RATIO, name_axis_modes
 
     if springs not in ("tangent", "normal"):
         from ...errors import unknown_name
@@ -849,9 +910,13 @@ def solid_table_modes(axis: Axis, case, statics: SolidTableStatics | None = None
         Mrail = M[tb.n_dof:, tb.n_dof:]
         pr = phi[tb.n_dof:]
         rail_share = np.einsum("ij,ij->j", pr, Mrail @ pr) / np.einsum("ij,ij->j", phi, M @ phi)
-    names = []
-    for p, share in zip(proj, rail_share):
-        names.append("rail" if share >= 0.5 else "flexible" if p["flexible"] else name_axis_mode(p["rigid_shape"], Mr).name)
+    names = ["rail" if share >= 0.5 else "flexible" if p["flexible"] else "" for p, share in zip(proj, rail_share)]
+    rigid_like = [i for i, n in enumerate(names) if not n]
+    if rigid_like:
+        given = name_axis_modes(np.array([proj[i]["rigid_shape"] for i in rigid_like]).T, Mr,
+                                [proj[i]["rigidity"] for i in rigid_like], min_ratio=PARTIAL_SET_MIN_RATIO)
+        for i, g in zip(rigid_like, given):
+            names[i] = g.name
     dK, dM = K.diagonal(), M.diagonal()
     noise = 1e3 * np.finfo(float).eps * float(np.max(dK[dM > 0] / dM[dM > 0]))
     free = tuple(bool((2 * np.pi * f) ** 2 < noise) for f in freq)
@@ -866,6 +931,9 @@ def solid_table_modes(axis: Axis, case, statics: SolidTableStatics | None = None
              + ("full tangent stiffness" if springs == "tangent" else "k n n^T along the contact normals"),
              "'flexible': a mode whose rigid-body share of kinetic energy is below "
              f"{s.flexible_threshold:g} (the table bending or twisting)",
+             "other modes: each name once, modes and directions paired to give the largest sum of kinetic-energy "
+             "shares (rigid part times rigid-body share), a mode only with a direction holding half its largest "
+             "share or more; a mode left over is named after its largest share and numbered (pitching_2)",
              *(("'rail': a mode with half its kinetic energy or more in the rails",) if n_rail else ()))
     n_on = int(st.statics.balls.in_contact.sum())
     return SolidModalResult(
