@@ -1,13 +1,17 @@
 """``lmguide modal CASE --model solid``: the solid model (FEM II) from the command line.
 
 The ``modal`` command (:mod:`lmguide.cli.core`) parses the options and calls
-:func:`solid_modal_command`, which runs the model with a progress display on standard error and
-prints a table (or JSON on standard output with ``--json``).
+:func:`solid_modal_command`, which runs the model with a progress display on standard error (a live
+one on a terminal; with ``--convergence`` also plain lines, on a terminal or not: the study's estimate
+before any solving, then one line per mesh) and prints a table (or JSON on standard output with
+``--json``).
 """
 
 from __future__ import annotations
 
 import pathlib
+import sys
+import time
 
 from rich.console import Console
 from rich.markup import escape
@@ -32,6 +36,23 @@ def _progress():
                     transient=True, disable=not err.is_interactive)
 
 
+def _took(seconds: float) -> str:
+    return f"{seconds:.3g} s" if seconds < 120 else f"{seconds / 60:.3g} min"
+
+
+def _teller(prog):
+    """``say(line)``: one line of progress on standard error, above the live display on a terminal, else as a
+    plain line written at once (a file or a pipe gets no display, only these lines)."""
+    if prog.console.is_interactive:
+        return lambda line: prog.console.print(line, markup=False, highlight=False)
+
+    def say(line):
+        sys.stderr.write(line + "\n")
+        sys.stderr.flush()
+
+    return say
+
+
 def solid_modal_command(case, *, order: int | None, mesh_size: str | None, convergence: bool,
                         vtu: pathlib.Path | None, n_modes: int | None, json_out: bool, force: bool,
                         springs: str | None = None, corner_mesh_size: str | None = None):
@@ -45,7 +66,9 @@ def solid_modal_command(case, *, order: int | None, mesh_size: str | None, conve
         and mesh_refinement); with --convergence, the base grid of the nested meshes
     convergence : solve nested refinements 1, 2 and 4 of the base mesh (the size given or the case's),
         estimate each frequency's remaining error by Richardson extrapolation, and cross-check with
-        the other element family (20-node bricks for an 8-node study) on the middle mesh
+        the other element family (20-node bricks for an 8-node study) on the middle mesh; the study's
+        size and time are estimated first and said on standard error, or the study refused where it
+        would not fit (:func:`lmguide.modal.solid.convergence.check_convergence`)
     vtu : write the mode shapes of the (finest) model to this VTU file
     n_modes : number of modes, or ``None`` for the case's setting
     json_out : JSON on standard output instead of tables
@@ -55,6 +78,7 @@ def solid_modal_command(case, *, order: int | None, mesh_size: str | None, conve
         size (``None``: the case's ``[solid] corner_mesh_size``; a uniform grid where it has none)
     """
     from ..modal.solid import DEFAULT_REFINEMENTS, ORDER_ELEMENTS, convergence_study, settings_from_case
+    from ..modal.solid.convergence import check_convergence
     from ..modal.solid.model import solid_modes
     from ..units import to_si
 
@@ -86,15 +110,25 @@ def solid_modal_command(case, *, order: int | None, mesh_size: str | None, conve
             if convergence:
                 other = "hex20" if settings.element == "hex8" else "hex8"
                 n_runs = len(DEFAULT_REFINEMENTS) + 1
+                # before any solving: refused past this machine's memory or time, else the estimate said
+                estimate = check_convergence(settings, DEFAULT_REFINEMENTS, other)
+                say = _teller(prog)
+                if estimate is not None:
+                    say(f"convergence: {estimate.summary()}")
                 task = prog.add_task("convergence", total=n_runs)
+                t0 = time.perf_counter()
 
                 def tell(k, n, size):
-                    what = f"{other} cross-check" if k >= len(DEFAULT_REFINEMENTS) else settings.element
-                    prog.update(task, completed=k, description=f"mesh {k + 1}/{n}: {what}, {size * 1e3:.3g} mm")
+                    short = (f"{other} cross-check" if k >= len(DEFAULT_REFINEMENTS) else settings.element) + \
+                        f", {size * 1e3:.3g} mm"
+                    what = estimate.meshes[k].describe() if estimate is not None else short
+                    say(f"convergence: mesh {k + 1}/{n} ({what}), {_took(time.perf_counter() - t0)} after the start")
+                    prog.update(task, completed=k, description=f"mesh {k + 1}/{n}: {short}")
 
                 study = convergence_study(case, settings.mesh_size_m, DEFAULT_REFINEMENTS, settings=settings,
                                           cross_check=other, progress=tell)
                 prog.update(task, completed=n_runs)
+                say(f"convergence: the {n_runs} meshes took {_took(time.perf_counter() - t0)}")
                 result = study.results[len(DEFAULT_REFINEMENTS) - 1]
             else:
                 task = prog.add_task("meshing", total=None)
@@ -113,6 +147,8 @@ def solid_modal_command(case, *, order: int | None, mesh_size: str | None, conve
         data = {"case": case.name, "model": "solid", "springs": result.spring_model, "result": result.to_dict()}
         if study is not None:
             data["convergence"] = study.to_dict()
+            if estimate is not None:
+                data["convergence"]["estimate"] = estimate.to_dict()
         if vtu is not None:
             data["vtu"] = str(vtu)
         print_json(data)

@@ -54,6 +54,26 @@ def test_convergence_json_has_each_mesh_and_the_estimate(capsys):
     assert len(c["extrapolated_hz"]) == len(c["mode_names"])
 
 
+def test_convergence_says_its_estimate_and_each_mesh_on_a_standard_error_that_is_not_a_terminal(capsys):
+    # capsys's standard error is no terminal, as a file or a pipe: plain lines, no live display
+    code = run(["modal", "yi2007", "--model", "solid", "--json", "--mesh-size", "48 mm", "--corner-mesh-size",
+                "48 mm", "--convergence", "--n-modes", "6"])
+    cap = capsys.readouterr()
+    assert code == 0
+    c = json.loads(cap.out)["convergence"]
+    lines = [line for line in cap.err.splitlines() if line.startswith("convergence: ")]
+    assert "\x1b" not in cap.err and "\r" not in cap.err  # no terminal control codes
+    assert len(lines) == 1 + 4 + 1  # the estimate, one line as each mesh starts, one at the end
+    n = c["n_dof"] + [c["cross_check"]["n_dof"]]  # the meshes as built
+    assert lines[0].startswith(f"convergence: meshes of {n[0]:,} / {n[1]:,} / {n[2]:,} dof (hex8) and a hex20 "
+                               f"cross-check of {n[3]:,} dof; the largest needs")
+    assert " to " in lines[0] and "memory" in lines[0]  # a time range and the memory
+    for k in range(4):
+        assert lines[1 + k].startswith(f"convergence: mesh {k + 1}/4 (") and f"{n[k]:,} dof" in lines[1 + k]
+    assert "cross-check" in lines[4] and "took" in lines[5]
+    assert [m["n_dof"] for m in c["estimate"]["meshes"]] == n
+
+
 def test_springs_choice_is_shown_and_applies_to_the_solid_model(capsys):
     d = _json(capsys, "--mesh-size", "24 mm", "--corner-mesh-size", "24 mm", "--n-modes", "6", "--springs", "normal")
     assert d["springs"] == "normal" and d["result"]["spring_model"] == "normal"

@@ -31,10 +31,18 @@ cross-check solves the same model with another element family (20-node bricks) o
 upper bound too, it must lie at or above the extrapolated limit; where it lies below, the limit is too
 high, and the error of the finest mesh is at least its difference from the cross-check
 (``error_bound_pct``).
+
+Before any solving, :func:`check_convergence` estimates every mesh of the study from its settings alone
+(:mod:`.size`: exact dof counts, memory per dof, a range of wall times) and refuses a study whose largest
+mesh does not fit in memory, or whose time even at the low end is past the machine's limit
+(:mod:`lmguide.budget`), naming the smallest base mesh size that fits. The refinement-4 mesh has about
+``4^3 = 64`` times the base mesh's dof, and its solution costs more per dof, so a base grid that solves in
+a second can make a study of many minutes.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -44,7 +52,7 @@ from ...errors import InputError
 from .model import solid_modes
 
 __all__ = ["ConvergenceStudy", "convergence_study", "richardson", "DEFAULT_REFINEMENTS", "ASYMPTOTIC_ORDER",
-           "REENTRANT_EDGE_LAMBDA"]
+           "REENTRANT_EDGE_LAMBDA", "MeshEstimate", "ConvergenceEstimate", "estimate_convergence", "check_convergence"]
 
 #: Refinements of the base mesh solved by default (ratio 2: nested meshes).
 DEFAULT_REFINEMENTS = (1, 2, 4)
@@ -177,6 +185,187 @@ class ConvergenceStudy:
         return plot_convergence(self, ax=ax)
 
 
+@dataclass(frozen=True)
+class MeshEstimate:
+    """Estimated size of one mesh of a convergence study (:mod:`.size`).
+
+    Attributes
+    ----------
+    element : element family
+    refinement : refinement of the base grid
+    mesh_size_m : largest element edge, ``base / refinement`` [m]
+    n_dof : dof count (exact for the parametric geometry, :func:`.size.mesh_counts`)
+    memory_bytes : peak memory [B] (:data:`.size.DOF_BYTES` per dof)
+    seconds : (low, high) wall time of its solution [s] (:func:`.size.solve_seconds`)
+    cross_check : True for the other element family's mesh
+    """
+
+    element: str
+    refinement: int
+    mesh_size_m: float
+    n_dof: int
+    memory_bytes: float
+    seconds: tuple[float, float]
+    cross_check: bool = False
+
+    def describe(self) -> str:
+        """The mesh and its estimated time in words."""
+        from ...budget import _duration
+
+        what = f"{self.element} cross-check" if self.cross_check else self.element
+        return (f"{what}, refinement {self.refinement} ({self.mesh_size_m * 1e3:.3g} mm), {self.n_dof:,} dof, "
+                f"estimated {_duration(self.seconds[0])} to {_duration(self.seconds[1])}")
+
+
+@dataclass(frozen=True)
+class ConvergenceEstimate:
+    """Estimated cost of a convergence study, mesh by mesh in the order they are solved (cross-check last)."""
+
+    base_mesh_size_m: float
+    meshes: tuple[MeshEstimate, ...]
+
+    @property
+    def largest(self) -> MeshEstimate:
+        """The mesh needing the most memory."""
+        return max(self.meshes, key=lambda m: m.memory_bytes)
+
+    @property
+    def memory_bytes(self) -> float:
+        """Peak memory of the study: that of its largest mesh [B] (the meshes are solved one after another)."""
+        return self.largest.memory_bytes
+
+    @property
+    def seconds(self) -> tuple[float, float]:
+        """(low, high) wall time of the whole study [s]."""
+        return (sum(m.seconds[0] for m in self.meshes), sum(m.seconds[1] for m in self.meshes))
+
+    def summary(self) -> str:
+        """The estimate in one line: each mesh's dof, the largest one's memory, the study's time."""
+        from ...budget import _bytes, _duration
+
+        study = [m for m in self.meshes if not m.cross_check]
+        text = f"meshes of {' / '.join(f'{m.n_dof:,}' for m in study)} dof ({study[0].element})"
+        text += "".join(f" and a {m.element} cross-check of {m.n_dof:,} dof" for m in self.meshes if m.cross_check)
+        lo, hi = self.seconds
+        return (f"{text}; the largest needs up to about {_bytes(self.memory_bytes)} of memory (SuperLU's figure per "
+                "dof; LOBPCG, which auto takes from 100,000 dof, needs less), the whole study about "
+                f"{_duration(lo)} to {_duration(hi)} (from wall times per dof measured on smaller meshes on a "
+                "2-core machine)")
+
+    def to_dict(self) -> dict:
+        return {"base_mesh_size_m": self.base_mesh_size_m, "memory_bytes": self.memory_bytes,
+                "seconds": list(self.seconds),
+                "meshes": [{"element": m.element, "refinement": m.refinement, "mesh_size_m": m.mesh_size_m,
+                            "n_dof": m.n_dof, "memory_bytes": m.memory_bytes, "seconds": list(m.seconds),
+                            "cross_check": m.cross_check} for m in self.meshes]}
+
+
+def _check_refinements(refinements) -> list[int]:
+    refs = [int(r) for r in refinements]
+    if len(refs) < 3:
+        raise InputError(f"got {len(refs)} refinements; expected three or more", "solid.convergence")
+    ratio = refs[1] / refs[0]
+    if refs[0] < 1 or ratio < 2 or ratio != int(ratio) or any(b != a * ratio for a, b in zip(refs, refs[1:])):
+        raise InputError(f"got refinements {refs}; expected integers from 1, each the previous one times the same "
+                         "integer ratio of 2 or more (such as 1, 2, 4), so that the meshes are nested",
+                         "solid.convergence")
+    return refs
+
+
+def estimate_convergence(settings, refinements=DEFAULT_REFINEMENTS, cross_check: str | None = None,
+                         cross_check_refinement: int | None = None) -> ConvergenceEstimate | None:
+    """Dof count, memory and time of each mesh of :func:`convergence_study` on the base grid of ``settings``
+    (its ``mesh_size_m``), from the settings alone; ``None`` for a mesh file."""
+    from .size import DOF_BYTES, dof_count, solve_seconds
+
+    refs = _check_refinements(refinements)
+    if settings.mesh_file is not None or settings.geometry is None:
+        return None
+    plan = [(settings.element, r, False) for r in refs]
+    if cross_check is not None:
+        plan.append((cross_check, int(cross_check_refinement if cross_check_refinement is not None else refs[-2]),
+                     True))
+    meshes = []
+    for element, r, cc in plan:
+        n, _ = dof_count(dataclasses.replace(settings, element=element, mesh_refinement=r))
+        meshes.append(MeshEstimate(element, r, settings.mesh_size_m / r, n, DOF_BYTES * n, solve_seconds(n, element),
+                                   cc))
+    return ConvergenceEstimate(settings.mesh_size_m, tuple(meshes))
+
+
+def _fits(est: ConvergenceEstimate) -> bool:
+    from ...budget import memory_limit_bytes, time_limit_s
+
+    return est.memory_bytes <= memory_limit_bytes() and est.seconds[0] <= time_limit_s()
+
+
+def _smallest_base(settings, args) -> float | None:
+    """The smallest base mesh size from the settings' up whose study fits (:func:`_fits`), rounded up to three
+    significant digits in mm (bisection on its logarithm), or None where even one brick across the largest
+    box does not fit."""
+    g = settings.geometry
+    boxes = list(g.lm_block_boxes) + [g.steel_box]
+
+    def fits(h):
+        return _fits(estimate_convergence(dataclasses.replace(settings, mesh_size_m=h), *args))
+
+    hi = max(max(b.x1 - b.x0, b.y1 - b.y0, b.z1 - b.z0) for b in boxes)
+    if not fits(hi):
+        return None
+    lo = settings.mesh_size_m
+    for _ in range(60):
+        mid = math.sqrt(lo * hi)
+        lo, hi = (lo, mid) if fits(mid) else (mid, hi)
+        if hi / lo < 1.001:
+            break
+    step = 10.0 ** (math.floor(math.log10(hi * 1e3)) - 2) * 1e-3
+    out = math.ceil(hi / step - 1e-9) * step
+    while not fits(out):
+        out += step
+    return out
+
+
+def check_convergence(settings, refinements=DEFAULT_REFINEMENTS, cross_check: str | None = None,
+                      cross_check_refinement: int | None = None) -> ConvergenceEstimate | None:
+    """The study's :func:`estimate_convergence`, or :class:`~lmguide.budget.SizeError` where its largest mesh
+    needs more memory than this machine allows or the whole study, at the low end of its time estimate, takes
+    longer than the time limit (:mod:`lmguide.budget`). The error names ``solid.mesh_size`` (the base grid)
+    and the smallest base mesh size that fits, or ``solid.corner_mesh_size`` where the grading toward the
+    re-entrant edges makes the study too large."""
+    from ...budget import Estimate, _duration, check_estimate
+
+    args = (refinements, cross_check, cross_check_refinement)
+    est = estimate_convergence(settings, *args)
+    if est is None or _fits(est):
+        return est
+    big = est.largest
+    h0 = settings.mesh_size_m
+    what_mesh = (f"the convergence study's largest mesh ({big.element}, refinement {big.refinement} of the "
+                 f"{h0 * 1e3:.3g} mm base grid: {big.n_dof:,} dof)")
+    lo, hi = est.seconds
+    what_study = (f"the convergence study ({', '.join(f'{m.element} {m.n_dof:,}' for m in est.meshes)} dof), at "
+                  "the low end of its estimate,")
+    basis_t = (f"from the wall times per dof of smaller meshes measured on a 2-core machine; the high end is "
+               f"{_duration(hi)}")
+    field = "solid.mesh_size"
+    c = settings.corner_mesh_size_m
+    if c is not None and c < h0 and _fits(estimate_convergence(dataclasses.replace(settings, corner_mesh_size_m=None),
+                                                               *args)):
+        field = "solid.corner_mesh_size"
+        setting = ("the corner mesh size (--corner-mesh-size or [solid] corner_mesh_size: larger elements at the "
+                   "re-entrant edges), or leave it out for a uniform grid")
+    else:
+        least = _smallest_base(settings, args)
+        setting = (f"the base mesh size (--mesh-size or [solid] mesh_size) to at least {least * 1e3:.4g} mm "
+                   f"(the study refines it {max(_check_refinements(refinements))} times)" if least is not None
+                   else "the base mesh size (--mesh-size or [solid] mesh_size): larger elements")
+    from .size import MEMORY_BASIS
+
+    check_estimate(Estimate(what_mesh, big.memory_bytes, 0.0, setting, MEMORY_BASIS), field)
+    check_estimate(Estimate(what_study, 0.0, lo, setting, basis_t), field)
+    return est
+
+
 def convergence_study(case, base_mesh_size=None, refinements=DEFAULT_REFINEMENTS, equilibrium=None, settings=None,
                       *, cross_check: str | None = None, cross_check_refinement: int | None = None, progress=None,
                       **overrides) -> ConvergenceStudy:
@@ -196,14 +385,8 @@ def convergence_study(case, base_mesh_size=None, refinements=DEFAULT_REFINEMENTS
     overrides
         :class:`~lmguide.modal.solid.settings.SolidSettings` fields (``element="hex8"``, ``n_modes=8``).
     """
-    refs = [int(r) for r in refinements]
-    if len(refs) < 3:
-        raise InputError(f"got {len(refs)} refinements; expected three or more", "solid.convergence")
+    refs = _check_refinements(refinements)
     ratio = refs[1] / refs[0]
-    if refs[0] < 1 or ratio < 2 or ratio != int(ratio) or any(b != a * ratio for a, b in zip(refs, refs[1:])):
-        raise InputError(f"got refinements {refs}; expected integers from 1, each the previous one times the same "
-                         "integer ratio of 2 or more (such as 1, 2, 4), so that the meshes are nested",
-                         "solid.convergence")
     from .settings import settings_from_case
 
     s = settings if settings is not None else settings_from_case(case)
@@ -214,13 +397,7 @@ def convergence_study(case, base_mesh_size=None, refinements=DEFAULT_REFINEMENTS
                          "solid.mesh_file")
     h0 = float(base_mesh_size) if base_mesh_size is not None else s.mesh_size_m
     s = s.replace(mesh_size_m=h0)
-    from .size import check_solid
-
-    check_solid(s.replace(mesh_size_m=h0, mesh_refinement=max(refs)), refinement_is_a_setting=False)
-    if cross_check is not None:
-        rc = cross_check_refinement if cross_check_refinement is not None else refs[-2]
-        check_solid(s.replace(mesh_size_m=h0, mesh_refinement=int(rc), element=cross_check),
-                    refinement_is_a_setting=False)
+    check_convergence(s, refs, cross_check, cross_check_refinement)
     if equilibrium is None:
         from ...ballset import solve_equilibrium
 

@@ -1,9 +1,11 @@
-"""Size before work: the dof count and memory of a solid model, from its settings alone.
+"""Size before work: the dof count, memory and run time of a solid model, from its settings alone.
 
-The structured mesh (:mod:`.mesh`) lays, in each box of the geometry, a tensor grid whose intervals
-are at most ``mesh_size / mesh_refinement`` long; the count of its cells, vertices, edges and faces
-follows from the 1-D grid lines alone, so it is exact for each box without building the mesh (nodes
-on the faces shared by two boxes are counted twice: at most a few per cent too many).
+The structured mesh (:mod:`.mesh`) lays one tensor grid over the boxes of the geometry, whose intervals
+are at most ``mesh_size / mesh_refinement`` long, and keeps the cells inside a box. The count of its
+cells, vertices, edges and faces follows from the 1-D grid lines alone: a vertex (edge, face) belongs to
+the mesh where one of the cells around it does, so the count is exact without building the mesh (where
+the grid has more than :data:`EXACT_MAX_CELLS` cells, each box is counted on its own instead and the
+nodes on faces shared by two boxes twice: a few per cent too many, for meshes far too large anyway).
 8-node bricks have a node per vertex, 20-node bricks one more per edge, 27-node bricks one more per
 edge, face and cell; each node carries 3 dof.
 
@@ -12,6 +14,13 @@ Memory: :data:`DOF_BYTES` per dof, calibrated on the one measured run (README, d
 per dof. The factor's fill of a 3-D grid grows faster than the dof count (as n^(4/3) under nested
 dissection, George 1973), and quadratic bricks couple more dof per row, so the linear figure is a
 lower bound for larger or quadratic meshes: it refuses only what certainly does not fit.
+
+Time: a range (:func:`solve_seconds`) from :data:`SECONDS_PER_DOF`, the wall times per dof of whole
+solutions (meshing, assembly and the eigen-solution) measured on meshes up to ``n_ref`` dof: the low end
+grows as the dof count ``n``, ``c_low n``; the high end as ``c_high n max(1, n / n_ref)``, the growth of
+a direct factorization's operation count on a 3-D grid under nested dissection (``n^2``; George, SIAM J.
+Numer. Anal. 10, 1973). The per-dof cost does not fall as a mesh grows, so a run of this machine rarely
+takes less than the low end; the high end is an estimate from the slowest runs measured, not a bound.
 """
 
 from __future__ import annotations
@@ -22,10 +31,67 @@ import numpy as np
 
 from .mesh import DEFAULT_GROWTH, graded_edges, grid_lines
 
-__all__ = ["estimate_solid", "check_solid", "mesh_counts", "boxes_counts", "node_count", "DOF_BYTES"]
+__all__ = ["estimate_solid", "check_solid", "dof_count", "mesh_counts", "boxes_counts", "node_count", "solve_seconds",
+           "DOF_BYTES", "MEMORY_BASIS", "SECONDS_PER_DOF", "EXACT_MAX_CELLS"]
 
 #: Peak memory per dof of the solve [B]: 2928 MiB / 121,284 dof, SuperLU (measured, see above).
 DOF_BYTES = 2928 * 2**20 / 121_284
+
+#: Wall time per dof of one solution [s] at the low and the high end, and the dof count ``n_ref`` of the
+#: largest mesh timed, by element. Measured on this project's 2-core machine while other jobs shared it
+#: (load average 2 to 10), on the s30 carriage of review 8 (size 30, 8 modes, tangent springs, factorization
+#: auto: PARDISO and ARPACK shift-invert below 100,000 dof), meshing, assembly and solution of one
+#: ``solid_modes`` call together (its wall time, after the imports and the equilibrium): hex8 meshes of
+#: 1,152 to 48,951 dof took 0.09 ms per dof at the fastest (33,249 dof, load 2.4, two threads) to 0.47 ms
+#: at the slowest (14,256 dof, load 8); hex20 meshes of 4,035 to 53,931 dof 0.16 ms (4,035 dof) to 0.68 ms
+#: (26,319 dof, load 10). The low end takes the fastest figure, the high end the slowest, growing as
+#: ``n / n_ref`` above ``n_ref``. Checked on the same machine: the whole ``--convergence`` command on a
+#: 20 mm base grid (57,180 hex8 and 26,319 hex20 dof) took 12.8 s with its start-up (range 9.3 to 45 s);
+#: the refinement-4 hex8 mesh of a 10 mm base, 244,167 dof (LOBPCG), 365 s at the lowest priority under
+#: load 5 to 10 (22 to 572 s); docs/solid-model.md's yi2007 meshes of 166,311 hex8 dof 134 s (15 to 265 s)
+#: and 87,363 hex20 dof 62 s (14 to 96 s). hex27 is not measured: it takes the hex20 figures, which its
+#: denser rows exceed.
+SECONDS_PER_DOF = {"hex8": (0.09e-3, 0.47e-3, 48_951), "hex20": (0.16e-3, 0.68e-3, 53_931),
+                   "hex27": (0.16e-3, 0.68e-3, 53_931)}
+
+#: Largest tensor grid (cells, kept or not) counted exactly; beyond it each box is counted on its own.
+EXACT_MAX_CELLS = 20_000_000
+
+
+def solve_seconds(n_dof: int, element: str) -> tuple[float, float]:
+    """Low and high end of the wall time of one solution of ``n_dof`` dof of ``element`` bricks [s] (see
+    the module docstring)."""
+    low, high, n_ref = SECONDS_PER_DOF[element]
+    return low * n_dof, high * n_dof * max(1.0, n_dof / n_ref)
+
+
+def _union_counts(lines, boxes) -> dict | None:
+    """Cells, vertices, edges and faces of the mesh of the grid ``lines`` kept in the union of ``boxes``, each
+    shared vertex, edge and face once (``None`` where the grid has more than :data:`EXACT_MAX_CELLS` cells)."""
+    mids = [(g[:-1] + g[1:]) / 2 for g in lines]
+    shape = tuple(len(m) for m in mids)
+    if int(np.prod(shape, dtype=np.int64)) > EXACT_MAX_CELLS:
+        return None
+    cells = np.zeros(shape, bool)
+    for b in boxes:  # the cell centres inside a box (Box.contains, one axis at a time)
+        inside = [(m > lo) & (m < hi) for m, (lo, hi) in zip(mids, ((b.x0, b.x1), (b.y0, b.y1), (b.z0, b.z1)))]
+        cells |= inside[0][:, None, None] & inside[1][None, :, None] & inside[2][None, None, :]
+    padded = np.pad(cells, 1)
+
+    def kept(around):
+        # entities at grid index (i, j, k) whose cells span i-1..i along each axis in ``around`` (a vertex:
+        # all three; an x-edge: y and z; an x-face: x only), kept where one of those cells is
+        size = [n + 1 if a else n for n, a in zip(shape, around)]
+        out = np.zeros(size, bool)
+        for di in ((0, 1) if around[0] else (1,)):
+            for dj in ((0, 1) if around[1] else (1,)):
+                for dk in ((0, 1) if around[2] else (1,)):
+                    out |= padded[di:di + size[0], dj:dj + size[1], dk:dk + size[2]]
+        return int(np.count_nonzero(out))
+
+    return {"cells": int(np.count_nonzero(cells)), "vertices": kept((1, 1, 1)),
+            "edges": kept((0, 1, 1)) + kept((1, 0, 1)) + kept((1, 1, 0)),
+            "faces": kept((1, 0, 0)) + kept((0, 1, 0)) + kept((0, 0, 1))}
 
 
 def _box_counts(lines, box) -> dict:
@@ -49,8 +115,9 @@ def mesh_counts(geometry, mesh_size_m: float, refinement: int = 1, corner_size_m
     total = {"cells": 0, "vertices": 0, "edges": 0, "faces": 0}
     for boxes, singular in groups:
         lines = grid_lines(boxes, mesh_size_m, refinement, singular=singular, h_edge=corner_size_m, growth=growth)
-        for b in boxes:
-            for k, v in _box_counts(lines, b).items():
+        exact = _union_counts(lines, boxes)
+        for part in ([exact] if exact is not None else [_box_counts(lines, b) for b in boxes]):
+            for k, v in part.items():
                 total[k] += v
     return total
 
@@ -72,22 +139,34 @@ def node_count(counts: dict, element: str) -> int:
     return c["vertices"] + {"hex8": 0, "hex20": c["edges"], "hex27": c["edges"] + c["faces"] + c["cells"]}[element]
 
 
-def estimate_solid(settings):
-    """Dof count and memory of the solid model the settings describe, or ``None`` for a mesh file."""
-    from ...budget import Estimate
+#: How :data:`DOF_BYTES` was measured, for the messages.
+MEMORY_BASIS = f"{DOF_BYTES / 1e3:.3g} kB per dof, measured with SuperLU on 121,284 dof"
 
+
+def dof_count(settings) -> tuple[int, int] | None:
+    """Dof and elements of the parametric solid model the settings describe (:func:`mesh_counts`), or
+    ``None`` for a mesh file."""
     g = settings.geometry
     if settings.mesh_file is not None or g is None:
         return None
     c = mesh_counts(g, settings.mesh_size_m, settings.mesh_refinement, settings.corner_mesh_size_m,
                     settings.mesh_growth)
-    n_dof = 3 * node_count(c, settings.element)
+    return 3 * node_count(c, settings.element), c["cells"]
+
+
+def estimate_solid(settings):
+    """Dof count and memory of the solid model the settings describe, or ``None`` for a mesh file."""
+    from ...budget import Estimate
+
+    counted = dof_count(settings)
+    if counted is None:
+        return None
+    n_dof, cells = counted
     h = settings.mesh_size_m / settings.mesh_refinement
-    return Estimate(f"a solid model of about {n_dof:.3g} dof ({settings.element}, {c['cells']:.3g} elements of at "
+    return Estimate(f"a solid model of about {n_dof:.3g} dof ({settings.element}, {cells:.3g} elements of at "
                     f"most {h * 1e3:.3g} mm)", DOF_BYTES * n_dof, 0.0,
                     "the mesh size (--mesh-size, [solid] mesh_size or mesh_refinement: larger elements) or the "
-                    "element order (--order 1)",
-                    f"{DOF_BYTES / 1e3:.3g} kB per dof, measured with SuperLU on 121,284 dof")
+                    "element order (--order 1)", MEMORY_BASIS)
 
 
 def check_solid(settings, *, refinement_is_a_setting: bool = True) -> None:
