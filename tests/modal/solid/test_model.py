@@ -135,8 +135,8 @@ def test_size_estimate_counts_the_dof_of_the_mesh_it_describes(case, eq, element
     model = build_model(case, eq, s)
     est = estimate_solid(s)
     n_est = float(est.what.split("about ")[1].split(" dof")[0])
-    # faces shared by the boxes are counted twice: a few per cent above the mesh's own count
-    assert model.assembled.n_dof <= n_est <= 1.1 * model.assembled.n_dof
+    # the grid lines' count (faces shared by the boxes counted once), written to 3 significant digits
+    assert n_est == pytest.approx(model.assembled.n_dof, rel=5e-3)
 
 
 def test_a_mesh_beyond_the_memory_is_refused_before_meshing_and_one_just_inside_runs(case, eq, monkeypatch):
