@@ -104,22 +104,29 @@ def test_a_round_off_push_along_x_without_a_drive_is_said_to_be_left_out():
     assert not any("left out" in w for w in solve_axis_load(axis, np.array([0, 0, -500.0, 0, 0, 0])).warnings)
 
 
-def _resting_axis(interference="2 um"):
+DRIVE = {"position": ["0 mm", "0 mm", "-30 mm"], "stiffness": "200 N/um"}
+
+
+def _resting_axis(interference="2 um", drive=None):
     """The 2 x 2 axis on carriages of two 45 deg rows that both push the table up (a table resting on them)."""
-    d = axis_dict(interference=interference)
+    d = axis_dict(interference=interference, drive=drive)
     d["rows"] = [{"name": n, "y": y, "z": "-20 mm", "contact_angle": "45 deg", "direction": dr, "balls": 12,
                   "ball_pitch": "5 mm"} for n, y, dr in (("r", "8 mm", "+y+z"), ("l", "-8 mm", "-y+z"))]
     return axis_from_case(load(d))
 
 
+@pytest.mark.parametrize("drive", [None, DRIVE])
 @pytest.mark.parametrize("fz", [1e-9, 1e-3, 100.0])
-def test_an_upward_load_on_resting_carriages_is_refused_whatever_its_size(fz):
+def test_an_upward_load_on_resting_carriages_is_refused_whatever_its_size(fz, drive):
+    # with a drive, its two-sided spring holds x and the moments of its lever: the test runs on the motions it
+    # leaves free, where +z still opens every ball
     with pytest.raises(ConvergenceError, match=r"lifts the table off every ball.*along \+z.*at any preload"):
-        solve_axis_load(_resting_axis(), np.array([0, 0, fz, 0, 0, 0]))
+        solve_axis_load(_resting_axis(drive=drive), np.array([0, 0, fz, 0, 0, 0]))
 
 
-def test_resting_carriages_carry_a_downward_load_and_are_said_to_preload_nothing():
-    st = solve_axis_load(_resting_axis(), np.array([0, 0, -100.0, 0, 0, 0]))
+@pytest.mark.parametrize("drive", [None, DRIVE])
+def test_resting_carriages_carry_a_downward_load_and_are_said_to_preload_nothing(drive):
+    st = solve_axis_load(_resting_axis(drive=drive), np.array([0, 0, -100.0, 0, 0, 0]))
     assert sum(c.fz_n for c in st.carriages) == pytest.approx(-100.0, rel=1e-9)
     assert any("no rows push against each other" in w for w in st.warnings)
     assert not any("push against" in w for w in solve_axis_load(_axis(interference="5 um"),

@@ -41,7 +41,18 @@ def test_opposed_rows_carry_every_load_direction_and_one_sided_rows_give_a_certi
     loads = np.column_stack([np.zeros(200), rng.normal(size=(200, 2)) * 100, rng.normal(size=(200, 3))])
     four = ball_set(case_from_dict(paper_layout_dict()))
     assert unopposed_direction(four) is None
-    assert all(pulled_off_every_ball(four, f) is None for f in loads)  # Gordan: opposed pushes span every direction
+    # independent of the function's early return: each load lies in the cone of the balls' pushes, by a
+    # feasibility programme on the openings computed by hand (-sum lambda_i g_i = f, lambda >= 0)
+    from scipy.optimize import linprog
+
+    g_hand = np.column_stack([_openings(four, e) for e in np.eye(5)])
+    for f in loads[:40]:
+        scaled = f[1:].copy()
+        scaled[2:] /= _scale(four)
+        feas = linprog(np.zeros(len(g_hand)), A_eq=-g_hand.T, b_eq=scaled, bounds=[(0, None)] * len(g_hand),
+                       method="highs")
+        assert feas.status == 0
+        assert pulled_off_every_ball(four, f) is None
     two = ball_set(two_row_case(interference="2 um"))
     assert unopposed_direction(two) is not None
     found = 0
@@ -57,3 +68,20 @@ def test_opposed_rows_carry_every_load_direction_and_one_sided_rows_give_a_certi
         assert scaled @ d > 0
     assert found > 0
     assert pulled_off_every_ball(two, np.array([0, 0, -50.0, 0, 0, 0])) is None  # pressed onto the balls
+
+
+def test_a_load_only_turning_contact_angles_can_carry_is_left_to_the_solve():
+    # vertical rows pushing up and horizontal rows opposed in y: +z lies outside the cone of the nominal pushes,
+    # but moving up only keeps the horizontal balls' gaps (across their normals), and their preload resists it
+    # through the turning of their contact angles; nothing is refused, and the solve carries the load
+    rows = [{"name": n, "y": y, "z": z, "contact_angle": a, "direction": d, "balls": 10, "ball_pitch": "5 mm"}
+            for n, y, z, a, d in (("ur", "6 mm", "-20 mm", 90, "+z"), ("ul", "-6 mm", "-20 mm", 90, "+z"),
+                                  ("sr", "12 mm", "-25 mm", 0, "+y"), ("sl", "-12 mm", "-25 mm", 0, "-y"))]
+    case = case_from_dict({"name": "side", "contact_law": "hertz", "ball": {"diameter": "4 mm"},
+                           "rail": {"conformity": 0.52}, "block": {"conformity": 0.53},
+                           "preload": {"interference": "3 um"},
+                           "body": {"mass": "2 kg", "jx": 1e-3, "jy": 2e-3, "jz": 2.5e-3}, "rows": rows})
+    f = np.array([0, 0, 1.0, 0, 0, 0])
+    assert pulled_off_every_ball(ball_set(case), f) is None
+    eq = solve_equilibrium(case, ExternalLoad(fz=1.0))
+    assert eq.balls.load_n.sum() > 0

@@ -27,7 +27,7 @@ from ..errors import CaseError, ConvergenceError
 from .balls import AxisBalls
 from .description import Axis
 from .rail import RailBeam, estimate_rails, groove_motion_map, rail_beam
-from .rounding import Stall, ball_motion, load_scaled_reference, rounding_floor
+from .rounding import Stall, ball_motion, force_scale, load_scaled_reference, rounding_floor
 
 __all__ = ["RailSupport", "RailState", "rail_support", "solve_elastic", "tangent_blocks", "condensed_stiffness"]
 
@@ -150,8 +150,7 @@ def solve_elastic(axis: Axis, ab: AxisBalls, rs: RailSupport, f_ext, u0=None, r0
     na = len(a)
     u = np.zeros(len(ab.drive_stiffness)) if u0 is None else np.array(u0, dtype=float)
     r = np.zeros(rs.n_dof) if r0 is None else np.array(r0, dtype=float)
-    scale = max(max(float(np.max(g.balls.coefficient * np.maximum(g.balls.interference_m, 0.0) ** 1.5, initial=0.0))
-                    for g in ab.groups), float(np.abs(f_ext).max()), 1e-12)
+    scale = force_scale(ab, f_ext)
     tol_abs = tol * scale
     K_ref = load_scaled_reference(axis, ab, scale)[np.ix_(a, a)]
     trace_ref = float(np.trace(K_ref))

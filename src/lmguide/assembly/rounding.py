@@ -18,8 +18,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..ballset.forces import reference_approach
+from ..ballset.newton import _rounding_scale
 
-__all__ = ["rounding_floor", "ball_motion", "load_scaled_reference", "Stall", "STALL_ITERATIONS", "STALL_MOTION"]
+__all__ = ["rounding_floor", "force_scale", "ball_motion", "load_scaled_reference", "Stall", "STALL_ITERATIONS", "STALL_MOTION"]
 
 #: Steps in a row without halving the least imbalance after which a Newton iteration has stalled (assumed: near
 #: its solution a Newton step on the convex potential more than halves it until rounding).
@@ -33,8 +34,17 @@ STALL_MOTION = 1e4
 
 def rounding_floor(ab) -> float:
     """64 roundings of the largest groove-centre distance of the balls of ``ab`` (an
-    :class:`~lmguide.assembly.balls.AxisBalls`) [m]: a ball moved by less has not moved."""
-    return 64.0 * np.finfo(float).eps * max(float(np.max(g.balls.centre_distance_m)) for g in ab.groups)
+    :class:`~lmguide.assembly.balls.AxisBalls`) [m], the floor of one carriage's
+    (:func:`lmguide.ballset.newton._rounding_scale`): a ball moved by less has not moved."""
+    s = np.concatenate([np.ravel(g.balls.centre_distance_m) for g in ab.groups])
+    return _rounding_scale(np.zeros((0, 3)), s)[1]
+
+
+def force_scale(ab, f_ext) -> float:
+    """An axis solve's force scale [N]: the largest preload ball force or load component (at least 1e-12 N), to
+    which its tolerance and :data:`lmguide.ballset.newton.UNRESOLVED` are relative."""
+    return max(max(float(np.max(g.balls.coefficient * np.maximum(g.balls.interference_m, 0.0) ** 1.5, initial=0.0))
+                   for g in ab.groups), float(np.abs(np.asarray(f_ext, dtype=float)).max()), 1e-12)
 
 
 def ball_motion(ab, step_u, rails=None, step_r=None) -> float:

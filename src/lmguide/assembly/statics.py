@@ -36,7 +36,7 @@ from ..contact.validity import soft_limits_past
 from ..errors import ConvergenceError, InputError
 from .balls import DOF_NAMES, AxisBalls, axis_balls
 from .description import Axis, LoadCase, lever_to_point, x_load_error, x_load_unbalanced
-from .rounding import ball_motion, load_scaled_reference, rounding_floor
+from .rounding import ball_motion, force_scale, load_scaled_reference, rounding_floor
 
 __all__ = ["CarriageLoad", "AxisStatics", "solve_axis", "solve_axis_load", "prepare"]
 
@@ -344,7 +344,7 @@ def judge_rounding(st: AxisStatics, ab: AxisBalls, tol: float) -> AxisStatics:
     ConvergenceError
         If the solve ended at the rounding of the ball positions with its load unresolved, or if a load
         leaves every ball out of contact (below any force the balls resolve, without preload)."""
-    scale = _force_scale(ab, st.load)
+    scale = force_scale(ab, st.load)
     refuse_unresolved(st.residual_n, tol * scale, scale, f"({_load_text(st.load)})",
                       float(np.max(st.balls.deflection_m, initial=0.0)), "the carriage types' preload.interference")
     if np.any(st.load != 0) and not np.any(st.balls.in_contact):
@@ -356,19 +356,21 @@ def judge_rounding(st: AxisStatics, ab: AxisBalls, tol: float) -> AxisStatics:
     return dataclasses.replace(st, warnings=st.warnings + more) if more else st
 
 
-def _openings(ab: AxisBalls) -> tuple[np.ndarray, np.ndarray]:
-    """Each ball's gap opening ``n0 . G q`` per unit table motion over the active coordinates (rows; rotations
-    scaled by the axis's size, so that they compare with translations), the drive's spring as two opposed
-    pushes along its lever; and the scale of each coordinate."""
+def _openings(ab: AxisBalls) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each ball's gap opening ``n0 . G q`` per unit table motion ``q`` (rows; rotations scaled by the axis's
+    size, so that they compare with translations), on the motions the drive leaves free: ``q = N z`` with ``N``
+    an orthonormal basis of the null space of the drive's lever (a two-sided spring holds the rest; all the
+    active coordinates without a drive). Returns the openings over ``z``, ``N`` and each active coordinate's
+    scale."""
+    from scipy.linalg import null_space
+
     a = ab.active
     size = max(float(np.ptp(ab.position_m, axis=0).max()), 1e-3)
     scale = np.array([1.0, 1.0, 1.0, size, size, size])[a]
-    rows = [np.einsum("nk,nkj->nj", g.balls.normal0, g.lever)[:, a] for g in ab.groups]
+    g = np.vstack([np.einsum("nk,nkj->nj", grp.balls.normal0, grp.lever)[:, a] for grp in ab.groups]) / scale[None, :]
     k = ab.drive_stiffness[0, 0]
-    if k > 0:
-        lever = ab.drive_stiffness[0, a] / k
-        rows.append(np.vstack([lever, -lever]))
-    return np.vstack(rows) / scale[None, :], scale
+    N = null_space((ab.drive_stiffness[0, a] / k / scale)[None, :]) if k > 0 else np.eye(len(a))
+    return g @ N, N, scale
 
 
 def _motion_text(q) -> str:
@@ -378,21 +380,21 @@ def _motion_text(q) -> str:
 
 
 def _refuse_pulled_off(axis: Axis, ab: AxisBalls, f_ext):
-    """Refuse a load that pulls the table off every ball (:func:`lmguide.ballset.support.pulling_direction`,
-    Farkas' lemma), whatever its size, before the iterations creep after it; return the direction that opens
-    every gap where the rows do not push against each other (None where they do)."""
-    g, scale = _openings(ab)
+    """Refuse a load that pulls the table off every ball (:func:`lmguide.ballset.support.pulling_direction`),
+    whatever its size, before the iterations creep after it; return the motion (over the active coordinates,
+    scaled) that opens every gap where the rows do not push against each other (None where they do)."""
+    g, N, scale = _openings(ab)
     lone = opening_direction(g)
     if lone is None:
         return None
-    away = pulling_direction(g, np.asarray(f_ext, dtype=float)[ab.active] / scale)
+    away = pulling_direction(g, N.T @ (np.asarray(f_ext, dtype=float)[ab.active] / scale))
     if away is not None:
         raise ConvergenceError(
             f"the load ({_load_text(f_ext)}) lifts the table off every ball that could carry it: moving it along "
-            f"{_motion_text(away)} opens every ball's gap while the load pulls it that way, so there is no "
+            f"{_motion_text(N @ away)} opens every ball's gap while the load pulls it that way, so there is no "
             "equilibrium at any preload (the balls only push); reverse the load, or give carriages whose rows "
             "push from the other side")
-    return lone
+    return N @ lone
 
 
 def _refuse_past_limits(axis: Axis, ab: AxisBalls, f_ext) -> None:
@@ -437,12 +439,6 @@ def _carriage_validity(axis: Axis, ab: AxisBalls, load: np.ndarray) -> tuple[tup
     return tuple(w for j in sorted(found) for w in found[j]), tuple(dict.fromkeys(keys))
 
 
-def _force_scale(ab: AxisBalls, f_ext) -> float:
-    """The solve's force scale [N]: the largest preload ball force or load component."""
-    return max(max(float(np.max(g.balls.coefficient * np.maximum(g.balls.interference_m, 0.0) ** 1.5, initial=0.0))
-                   for g in ab.groups), float(np.abs(f_ext).max()), 1e-12)
-
-
 def _newton(axis: Axis, ab: AxisBalls, f_ext, u0, tol: float, max_iter: int):
     """Newton with energy backtracking from ``u0``; returns (u, iterations, imbalance).
 
@@ -450,7 +446,7 @@ def _newton(axis: Axis, ab: AxisBalls, f_ext, u0, tol: float, max_iter: int):
     its position (:mod:`lmguide.assembly.rounding`); the caller judges the latter
     (:func:`lmguide.ballset.resolution.refuse_unresolved`)."""
     a = ab.active
-    scale = _force_scale(ab, f_ext)
+    scale = force_scale(ab, f_ext)
     tol_abs = tol * scale
     K_ref = load_scaled_reference(axis, ab, scale)[np.ix_(a, a)]
     trace_ref = float(np.trace(K_ref))

@@ -15,10 +15,11 @@ the preload and load:
   the linear programme ``max t  s.t.  g_i(q) >= t,  F . q = 0,  |q_j| <= 1`` (scipy's HiGHS): ``t > 0``
   means such a direction exists. Where positive ball weights balance the openings (Gordan's
   alternative, :func:`_held_by_weights`) no such direction exists, and the programme is not run.
-- a load that pulls the block off every ball (:func:`pulled_off_every_ball`, Farkas' lemma): the balls
-  can carry no load outside the cone of their pushes, whatever the load's size and the preload; the
-  equilibrium solve reports it before iterating (a tiny such load would otherwise creep away from the balls
-  by tiny steps).
+- a load that pulls the block off every ball (:func:`pulled_off_every_ball`): a motion that opens every gap
+  strictly while the load does work along it, which no preload resists (the balls only push), whatever the
+  load's size; the equilibrium solve reports it before iterating (a tiny such load would otherwise creep away
+  from the balls by tiny steps). A motion that only keeps some gaps (balls moved across their normals) is
+  left to the solve: the turning of their contact angles may carry the load.
 
 Rotations are scaled by the rms distance ``L`` of the balls from the mass centre so that the five
 coordinates compare (``L rx`` is a length; a moment ``M`` enters as ``M / L``).
@@ -156,30 +157,41 @@ def pulled_off_every_ball(balls, load_vector, g=None):
 
 def pulling_direction(g, f):
     """The direction ``q`` along which the load ``f`` pulls a body off every ball of gap openings ``g`` (rows
-    ``g_i``: ball i's gap opens by ``g_i q``; coordinates scaled alike), or None where the balls can carry it.
+    ``g_i``: ball i's gap opens by ``g_i q``; coordinates scaled alike), or None where it does not.
 
-    Farkas' lemma on the balls' pushes: the load is carried (``f = -sum lambda_i g_i`` with ``lambda_i >= 0``,
-    each ball pushing along its gap's opening) unless a motion ``q`` opens or keeps every gap, ``g_i q >= 0``,
-    while the load does work along it, ``f . q > 0``; then no preload holds the body (the balls only push).
-    Balls that push against each other (:func:`opening_direction` None) carry every load direction, so the
-    test runs only where they do not: a non-negative least-squares fit of ``f`` (Lawson and Hanson 1974), and
-    where it fails the linear programme ``max f . q  s.t.  g_i q >= 0, |q_j| <= 1`` (HiGHS) for the direction."""
+    Refused is a load with a motion ``q`` that opens every gap strictly, ``g_i q > 0``, while the load does work
+    along it, ``f . q > 0``: the balls only push, so none pushes back along ``q`` and no preload holds the body.
+    Where a motion only keeps some gaps as they are (``g_i q = 0``, a ball moved across its normal), the turning
+    of that ball's contact angle may still carry the load (the ``P/|A|`` term), so that is left to the solve.
+    By Farkas' lemma no such ``q`` exists where ``f`` lies in the cone of the balls' pushes
+    (``f = -sum lambda_i g_i``, ``lambda_i >= 0``), which a non-negative least-squares fit (Lawson and Hanson
+    1974) proves at once for most loads; otherwise the linear programme ``max t  s.t.  g_i q >= t, f . q >= t,
+    |q_j| <= 1`` (HiGHS) decides: ``t > 0`` gives the direction. No direction opens every gap strictly
+    (:func:`opening_direction` None) where the rows push against each other, and then nothing is refused."""
     f = np.asarray(f, dtype=float)
     if not np.any(f) or opening_direction(g) is None:
         return None
     from scipy.optimize import linprog, nnls
 
     f = np.ldexp(f, -int(np.frexp(np.abs(f).max())[1]))  # only the direction counts (exact scaling)
-    _, resid = nnls(-g.T, f, maxiter=50 * g.shape[0])
     fn = float(np.linalg.norm(f))
-    if resid <= 1e-9 * fn:
-        return None
-    if np.all(g @ f >= -1e-12 * fn * np.abs(g).max()):  # the load's own direction, where it opens every gap
-        return f / fn
-    res = linprog(-f / fn, A_ub=-g, b_ub=np.zeros(g.shape[0]), bounds=[(-1, 1)] * g.shape[1], method="highs")
+    try:
+        _, resid = nnls(-g.T, f, maxiter=50 * g.shape[0])
+        if resid <= 1e-9 * fn:
+            return None
+    except RuntimeError:  # nnls's iteration limit: the programme below decides
+        pass
+    u = f / fn
+    if np.all(g @ u > 1e-9 * np.abs(g).max()):  # the load's own direction, where it opens every gap
+        return u
+    n, d = g.shape
+    c = np.zeros(d + 1)
+    c[d] = -1.0
+    a_ub = np.vstack([np.hstack([-g, np.ones((n, 1))]), np.append(-u, 1.0)[None, :]])
+    res = linprog(c, A_ub=a_ub, b_ub=np.zeros(n + 1), bounds=[(-1, 1)] * d + [(None, 1)], method="highs")
     if res.status != 0 or -res.fun <= 1e-9:
         return None
-    return res.x
+    return res.x[:d]
 
 
 def unopposed_direction(balls, g=None):

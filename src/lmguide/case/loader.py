@@ -17,7 +17,7 @@ from . import sections as _sections  # noqa: F401  (registers the sections)
 from .schema import SECTIONS, read_section, source_of
 from .sections.guide import DIRECTIONS, LOAD, PRELOAD, body_inertia, case_spec
 from .toml_file import read_toml_file
-from .validate import validate_case
+from .validate import BOX_BODY_SOURCE, validate_case
 
 __all__ = ["load_case", "case_from_dict", "with_section", "LATER_SECTIONS"]
 
@@ -149,7 +149,7 @@ def _note_unwritten(v, preload: Preload, sources: dict) -> None:
     body = v["body"]
     if body["boxes"]:
         for key in ("mass", "inertia", "mass_centre"):
-            note(f"body.{key}", "derived: from the boxes' sizes and densities")
+            note(f"body.{key}", BOX_BODY_SOURCE)
     elif "mass_centre" not in body:
         note("body.mass_centre", "default (the file's origin)")
     ld = v["load"]

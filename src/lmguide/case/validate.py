@@ -10,7 +10,7 @@ from .registry import CONTACT_LAWS
 from ..errors import CaseError
 
 __all__ = ["validate_case", "validate_inertia", "row_span_warnings", "ROW_SPAN_M", "gyration_warnings",
-           "GYRATION_RATIO", "case_warnings", "rows_extent"]
+           "GYRATION_RATIO", "case_warnings", "rows_extent", "BOX_BODY_SOURCE"]
 
 
 #: Span of a carriage's rows [m] beyond which a case is warned of: assumed, twice the width of the widest
@@ -33,6 +33,9 @@ def row_span_warnings(case) -> tuple[str, ...]:
     return tuple(out)
 
 
+#: The source the case reader gives a body's mass, inertia and mass centre computed from its ``[[body.boxes]]``.
+BOX_BODY_SOURCE = "derived: from the boxes' sizes and densities"
+
 #: Ratio of a body's radius of gyration to the extent of its rows beyond which a case is warned of: assumed. A
 #: payload may well outreach its carriage, but a radius of gyration ten times the rows' extent (1.2 m on a size-30
 #: block whose rows span 120 mm: a uniform beam 4 m long on one carriage) is more likely a mass in g meant as kg
@@ -54,7 +57,7 @@ def gyration_warnings(case) -> tuple[str, ...]:
     """A warning where a radius of gyration sqrt(J / m) of the body of ``case`` about its mass centre exceeds
     :data:`GYRATION_RATIO` times the rows' extent (:func:`rows_extent`); none for a body of boxes, whose mass and
     inertia are those of its boxes."""
-    if str(case.sources.get("body.mass", "")).startswith("derived: from the boxes"):
+    if case.sources.get("body.mass") == BOX_BODY_SOURCE:
         return ()
     m, J = case.body.mass, case.body.inertia_matrix
     extent = rows_extent(case)

@@ -168,7 +168,9 @@ def unique_names(shares, names, min_ratio: float = 0.0) -> tuple[str, ...]:
     """
     from scipy.optimize import linear_sum_assignment
 
-    S = np.asarray(shares, dtype=float).reshape(-1, len(names))
+    # shares from a mass matrix with products of inertia can dip below 0 by their cross terms: a direction a
+    # mode does not move in counts as 0, so that every mode of a full set may still be paired (allowed at 0)
+    S = np.clip(np.asarray(shares, dtype=float).reshape(-1, len(names)), 0.0, None)
     allowed = S >= min_ratio * S.max(axis=1, initial=0.0)[:, None]
     # a forbidden pairing costs more than all shares together: as few as possible are made, then dropped
     gain = np.where(allowed, S, -(1.0 + S.sum()))

@@ -482,7 +482,7 @@ def resonant_ball_motion(modal, balls, setup: TestSetup, direction: str):
     Each mode ``k`` in the sweep's band responds at its resonance with the steady amplitude
     ``q_k = |phi_k . Q| F / (2 zeta omega_k^2)`` (mass-normalised shapes, ``Q`` the shaker's unit generalized
     force, ``F`` the sweep's amplitude, ``zeta`` the set-up's damping ratio): an upper bound of what a sweep
-    reaches. A ball at ``p`` with contact normal ``n`` then moves along its normal by ``|n . (t + theta x p)| q_k``
+    reaches in that mode alone (modes closer than their half-power bandwidths add at a shared resonance). A ball at ``p`` with contact normal ``n`` then moves along its normal by ``|n . (t + theta x p)| q_k``
     for the mode's translation ``t`` and rotation ``theta`` at the mass centre.
 
     Parameters
@@ -516,13 +516,14 @@ def resonant_ball_motion(modal, balls, setup: TestSetup, direction: str):
 
 def linear_range_warnings(modal, balls, setup: TestSetup, directions=DIRECTIONS, row_names=()) -> tuple[str, ...]:
     """Where the sweep's force drives a ball's approach past :data:`LINEAR_RANGE` of its static approach
-    (:func:`resonant_ball_motion`), one warning per shaker direction, naming its worst ball's row and mode.
-    x is left out (the balls carry no x force)."""
+    (:func:`resonant_ball_motion`), one warning per shaker direction, naming its worst ball's row and mode. The x
+    shaker counts through the pitching and yawing moments of its off-centre point (the x translation itself, on
+    the friction or its stand-in, moves no ball along its normal)."""
     names = getattr(modal, "mode_names", None) or [f"mode {k + 1}" for k in range(len(modal.freq_hz))]
     force = setup.sweep.force_n
     out = []
     for d in directions:
-        worst = None if d == "x" else resonant_ball_motion(modal, balls, setup, d)
+        worst = resonant_ball_motion(modal, balls, setup, d)
         if worst is None or worst[0] <= LINEAR_RANGE:
             continue
         r, b, k, moved = worst

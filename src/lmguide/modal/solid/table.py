@@ -60,7 +60,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ...assembly import Axis, AxisStatics, lever_to_point
-from ...assembly.rounding import Stall, rounding_floor
+from ...assembly.rounding import Stall, force_scale, rounding_floor
 from ...assembly.statics import _result, judge_rounding, prepare, solve_axis
 from ...assembly.balls import reference_stiffness
 from ...assembly.elastic import condensed_stiffness, solve_elastic, tangent_blocks
@@ -310,13 +310,13 @@ def coarse_table_warnings(boxes, s: TableSettings, breaks=None) -> list[str]:
 
     The assumption: the table works in bending (a plate on its carriages under an overhanging load), and a
     fully integrated 8-node brick cannot bend without shear strain (shear locking): with one brick through
-    the thickness the box reads far too stiff. Measured on the review's 3-carriage axis (a 500 x 550 x
-    40 mm aluminium plate with a 200 x 150 x 300 mm tower; ``lmguide equilibrium CASE --load-case cutting
-    --solid-table``, the case's ``mesh_size`` and ``element`` edited), the z compliance at the tool is
-    74.09 um/kN with 50 mm hex8 (one brick through the plate), 93.7 um/kN with 20 mm hex8 (two), 99.27
-    um/kN with 10 mm hex8 (four), 97.59 um/kN with 50 mm hex20 and 101.8 um/kN with 20 mm hex20: one
-    hex8 brick through is 27 % below the 20 mm hex20 compliance, two still 8 % (docs/solid-model.md). A
-    20- or 27-node brick bends within one element (50 mm hex20: 4 % below), so it is not warned of. Boxes
+    the thickness the box reads far too stiff. Measured on the shipped ``axis_machine_table`` (its 60 mm cast-iron
+    plate; ``lmguide equilibrium CASE --load-case milling --solid-table --json`` with the case's ``mesh_size``
+    and ``element`` edited), the z compliance at the tool is 1.592 um/kN with 60 mm hex8 (one brick through
+    the plate), 1.808 with 30 mm hex8 (two), 1.863 with 20 mm hex8 (three), 1.973 with 60 mm hex20 and 1.941
+    with 20 mm hex20: one hex8 brick through is 18 % below the 20 mm hex20 compliance, two still 7 %; on a
+    more flexible table (a 40 mm aluminium plate with a tower, not shipped) one brick was 27 % below. A
+    20- or 27-node brick bends within one element (60 mm hex20: 1.6 % above), so it is not warned of. Boxes
     only: a mesh file's own elements are not checked.
     """
     if s.element != "hex8" or s.mesh_file is not None or not boxes:
@@ -695,7 +695,7 @@ def solve_solid_table(axis: Axis, case, load_case=None, *, table: SolidTable | N
     """
     tell = progress or (lambda stage: None)
     lc = axis.load_case(load_case) if not hasattr(load_case, "forces") else load_case
-    f6 = axis.generalized_load(lc)  # checks the load (no x load without a drive)
+    f6 = axis.generalized_load(lc)  # the x load without a drive is refused by solve_axis below
     rigid_ab = prepare(axis)
     rigid = solve_axis(axis, lc, balls=rigid_ab)
     tb = table if table is not None else build_solid_table(axis, case, progress=progress, **overrides)
@@ -729,9 +729,7 @@ def solve_solid_table(axis: Axis, case, load_case=None, *, table: SolidTable | N
     T = tb.carriage_maps
     q_f = T @ y_f
     g = cond.Finv @ q_f + h
-    ball_max = max(float(np.max(gg.balls.coefficient * np.maximum(gg.balls.interference_m, 0.0) ** 1.5, initial=0.0))
-                   for gg in rigid_ab.groups)
-    scale = max(ball_max, float(np.abs(f6).max()), 1e-12)
+    scale = force_scale(rigid_ab, f6)
     runaway = 10 * max(axis.carriage_types[gg.type_name].ball_diameter for gg in rigid_ab.groups)
     rs, r = rigid_ab.rails, None
     if rs is None:
