@@ -261,8 +261,10 @@ def solve_equilibrium(case: Case, load: ExternalLoad | None = None, *, balls: Ba
         balls = ball_set(case)
     G = balls.lever()
     f_ext = load.vector
-    openings = check_row_set(balls, f_ext)
-    lone = unopposed_direction(balls, openings)  # rows that push against each other carry every load direction
+    rows = check_row_set(balls, f_ext)
+    openings = rows.openings
+    # no motion opens every gap of rows that push against each other: nothing to refuse, no warning
+    lone = None if rows.opposed else unopposed_direction(balls, openings)
     away = None if lone is None else pulled_off_every_ball(balls, f_ext, openings)
     if away is not None:
         raise ConvergenceError(

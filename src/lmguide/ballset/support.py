@@ -32,6 +32,8 @@ alone, and not at all once the preload is gone).
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from ..errors import InputError
@@ -100,11 +102,21 @@ def _row_ends(balls):
                    interference_m=balls.interference_m[keep], row=balls.row[keep])
 
 
-def check_row_set(balls, load_vector) -> np.ndarray:
+class RowSet(NamedTuple):
+    """What :func:`check_row_set` found: the gap openings ``g`` of the rows' end balls (rows over y, z, L rx,
+    L ry, L rz), for :func:`unopposed_direction` and :func:`pulled_off_every_ball`, and whether weights proved
+    the rows to push against each other (True: no motion opens every gap; False: not proven either way)."""
+
+    openings: np.ndarray
+    opposed: bool
+
+
+def check_row_set(balls, load_vector) -> RowSet:
     """Raise :class:`MechanismError` if the balls cannot hold the block under ``load_vector`` (6, SI).
 
-    See the module docstring for the two tests. Returns the gap openings ``g`` (rows over y, z, L rx, L ry, L rz)
-    of the rows' end balls, for :func:`unopposed_direction` and :func:`pulled_off_every_ball`.
+    See the module docstring for the two tests. Rows whose pushes balance with positive weights
+    (:func:`_held_by_weights` without a load) pass the second test under every load: the same weights balance
+    the openings' part across any load direction.
     """
     n_balls, L = balls.n, _scale(balls)
     balls = _row_ends(balls)
@@ -121,12 +133,14 @@ def check_row_set(balls, load_vector) -> np.ndarray:
             f"in {len(free)} direction(s), {', '.join(direction_text(v).lstrip('+-') for v in free)} "
             f"({'; '.join(DIRECTION_WORDS[n] for n in names)}); add rows or balls that oppose it "
             "(a guide needs rows on both sides and balls spread along x)", names)
+    if _held_by_weights(g, np.zeros(5)):
+        return RowSet(g, True)
     f = np.asarray(load_vector, dtype=float)[1:].copy()
     f[2:] /= L
     if np.any(f):  # only the load's direction counts: scaled by a power of two (exact) so that no square overflows
         f = np.ldexp(f, -int(np.frexp(np.abs(f).max())[1]))
     if _held_by_weights(g, f):
-        return g
+        return RowSet(g, False)
     fn = float(np.linalg.norm(f))
     res = _off_every_ball(g, f)
     if res.status == 0 and -res.fun > 1e-9:
@@ -139,7 +153,7 @@ def check_row_set(balls, load_vector) -> np.ndarray:
             f"({'; '.join(DIRECTION_WORDS[n] for n in names)}) lifts it off every ball, and the load does "
             "not press it back; the balls only push, so rows must push from opposite sides (or a load must "
             "press the block onto them)", names)
-    return g
+    return RowSet(g, False)
 
 
 def pulled_off_every_ball(balls, load_vector, g=None):
