@@ -8,7 +8,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ..ballset.allowed_load import components_text, within_limits
-from .description import Axis, LoadCase, x_load_error
+from .description import Axis, LoadCase, x_load_error, x_load_unbalanced
 from .statics import AxisStatics, solve_axis_load
 
 __all__ = ["solve_axis_within_limits", "solve_load_case_within_limits"]
@@ -34,14 +34,14 @@ def solve_load_case_within_limits(axis: Axis, load_case=None, *, balls=None) -> 
     validity limit the refusal names the load case's table (``axis.load_cases[i]``) and the largest part of
     it that is valid."""
     lc = load_case if isinstance(load_case, LoadCase) else axis.load_case(load_case)
-    err = x_load_error(axis, lc)  # an x push without a drive, named by the load case's entry
-    if err is not None:
-        raise err
+    f = axis.generalized_load(lc)
+    if axis.drive is None and x_load_unbalanced(f):
+        raise x_load_error(axis, lc)  # named by the load case's entry that pushes along x
     i = next((k for k, c in enumerate(axis.load_cases) if c.name == lc.name), None)
     field = f"axis.load_cases[{i}]" if i is not None else "load_case"
 
     def describe(s):
         return f"load case {lc.name!r}" if s == 1.0 else ""  # the part: a fraction of every load of the case
 
-    return solve_axis_within_limits(axis, np.zeros(6), axis.generalized_load(lc), field=field, balls=balls,
+    return solve_axis_within_limits(axis, np.zeros(6), f, field=field, balls=balls,
                                     name=lc.name, describe=describe)

@@ -70,6 +70,10 @@ class AxisBalls:
         balance at the nominal position shift it), set by :func:`lmguide.assembly.statics.prepare`
     rails : the elastic rails (:class:`lmguide.assembly.elastic.RailSupport`), None when all are rigid
     preload_rail_displacement : the rails' coordinates under the preload alone
+    free_motions : the balls' gap openings on the motions the drive leaves free, that basis, the coordinates'
+        scales and a motion that opens every gap (None where the rows push against each other), set by
+        :func:`lmguide.assembly.statics.prepare` (:func:`lmguide.assembly.statics._free_motions`): they depend
+        on the geometry alone, not on the load
     """
 
     groups: tuple[BallGroup, ...]
@@ -87,6 +91,7 @@ class AxisBalls:
     preload_displacement: np.ndarray | None = None
     rails: object | None = None
     preload_rail_displacement: np.ndarray | None = None
+    free_motions: tuple | None = None
 
 
 def reference_stiffness(balls: BallSet, lever: np.ndarray, ball_diameter: float) -> np.ndarray:

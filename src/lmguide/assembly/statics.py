@@ -287,6 +287,7 @@ def prepare(axis: Axis, tol: float = 1e-12) -> AxisBalls:
     from .elastic import rail_support, solve_elastic
 
     ab = axis_balls(axis)
+    ab = dataclasses.replace(ab, free_motions=_free_motions(ab))
     rs = rail_support(axis, ab)
     if rs is None:
         u, _, _ = _newton(axis, ab, np.zeros(6), None, tol, 100)
@@ -379,12 +380,17 @@ def _motion_text(q) -> str:
     return " with ".join(f"{'+' if q[j] > 0 else '-'}{names[j]}" for j in np.argsort(w)[::-1] if w[j] >= 0.15)
 
 
+def _free_motions(ab: AxisBalls) -> tuple:
+    """:attr:`AxisBalls.free_motions`: :func:`_openings` and the motion that opens every gap (or None)."""
+    g, N, scale = _openings(ab)
+    return g, N, scale, opening_direction(g)
+
+
 def _refuse_pulled_off(axis: Axis, ab: AxisBalls, f_ext):
     """Refuse a load that pulls the table off every ball (:func:`lmguide.ballset.support.pulling_direction`),
     whatever its size, before the iterations creep after it; return the motion (over the active coordinates,
     scaled) that opens every gap where the rows do not push against each other (None where they do)."""
-    g, N, scale = _openings(ab)
-    lone = opening_direction(g)
+    g, N, scale, lone = ab.free_motions if ab.free_motions is not None else _free_motions(ab)
     if lone is None:
         return None
     away = pulling_direction(g, N.T @ (np.asarray(f_ext, dtype=float)[ab.active] / scale))
@@ -471,7 +477,9 @@ def _newton(axis: Axis, ab: AxisBalls, f_ext, u0, tol: float, max_iter: int):
         A.flat[:: len(a) + 1] += 1e-12 * max(np.trace(A), trace_ref) / len(a)
         step = np.linalg.solve(A, r)
         full[a] = step
-        if step_at_rounding(ball_motion(ab, full), floor, trace_k, trace_ref):
+        # one ball's motion bounds the largest from below: most steps move it past the rounding at once
+        if (float(np.max(np.abs(ab.groups[0].lever[0] @ full))) <= floor
+                and step_at_rounding(ball_motion(ab, full), floor, trace_k, trace_ref)):
             status = 0
             break
         slope = -r @ step
@@ -514,10 +522,10 @@ def solve_axis(axis: Axis, load_case: LoadCase | str | None = None, *, balls: Ax
         contact ellipse, pressure: :mod:`lmguide.contact.validity`).
     """
     lc = load_case if isinstance(load_case, LoadCase) else axis.load_case(load_case)
-    err = x_load_error(axis, lc)
-    if err is not None:
-        raise err
-    return solve_axis_load(axis, axis.generalized_load(lc), balls=balls, name=lc.name, tol=tol, max_iter=max_iter)
+    f = axis.generalized_load(lc)
+    if axis.drive is None and x_load_unbalanced(f):
+        raise x_load_error(axis, lc)  # named by the load case's entry that pushes along x
+    return solve_axis_load(axis, f, balls=balls, name=lc.name, tol=tol, max_iter=max_iter)
 
 
 def _result(axis: Axis, ab: AxisBalls, u, f_ext, name, it, res_norm, rail_r=None, carriage_motion=None) -> AxisStatics:
