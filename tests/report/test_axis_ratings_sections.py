@@ -55,3 +55,13 @@ def test_a_single_carriage_without_ratings_says_why_in_one_sentence(own_case):
     present, n_fig, _ = by_key["ratings"]
     assert present and n_fig == 1
     assert "computed from its geometry" in rep.html and "not catalogue" in rep.html
+
+
+def test_ratings_section_lists_the_derived_moment_ratings_with_their_numbers(axis_report):
+    # the shipped [ratings] gives C and C0 only: the dynamic moment ratings used are M0 C / C0, listed as
+    # `lmguide life` lists them; each value checked from its own inputs by hand
+    html = _section(axis_report.html, "ratings")
+    found = re.findall(r"(M[ABC]) \([^)]*\) = M[ABC]0 C / C0 = ([\d.]+) N m x 31 kN / 46 kN = ([\d.]+) N m", html)
+    assert found
+    for _, m0, m in found:
+        assert float(m) == pytest.approx(float(m0) * 31 / 46, rel=2e-3)

@@ -64,6 +64,11 @@ def render(ctx) -> SectionContent:
                              "written on the bars, not by the bars' lengths. A missing bar is an unlimited life (no "
                              "load), or one too long to be a number; its reason is listed below."))
     for c in s.carriages:
+        for d, names in c.derived_ratings:  # as `lmguide life` lists them
+            used = ("all load cases" if len(names) == len(c.cases) and len(names) > 1
+                    else f"load case{'s' * (len(names) > 1)} {', '.join(names)}")
+            items.append(Text(f"{c.name}: {d.symbol} ({d.name}) = {d.formula} = {d.inputs} = {d.value_nm:.4g} N m, "
+                              f"derived, not in the ratings ({used})", note=True))
         for why in c.reasons:
             items.append(Text(f"{c.name}: {why}", note=True))
     for w in s.warnings:
