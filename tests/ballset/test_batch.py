@@ -98,7 +98,11 @@ def test_designs_solved_side_by_side_equal_those_solved_one_by_one(max_iter):
     loads[::8] = 0.0
     one = _solve_batch(A, loads, 1e-10, max_iter, lanes=False)
     lanes = _solve_batch(A, loads, 1e-10, max_iter, lanes=True)
-    assert set(one.status.tolist()) == ({0, 2, 3} if max_iter == 100 else {0, 1, 2, 3})
+    # the designs stopped at the iteration limit (max_iter 6) are those the load pulls off, told so afterwards
+    # (status 2, lmguide.ballset.batch._pulled_off): the limit's path is taken, its status replaced
+    assert set(one.status.tolist()) == {0, 2, 3}
+    if max_iter == 6:
+        assert ((one.iterations == max_iter) & (one.status == 2)).any()
     assert len(set(one.iterations.tolist())) > 3
     for field in ("displacement", "stiffness_matrix", "load_n", "status", "iterations"):
         assert np.array_equal(getattr(lanes, field), getattr(one, field), equal_nan=True), field

@@ -85,3 +85,23 @@ def test_a_load_only_turning_contact_angles_can_carry_is_left_to_the_solve():
     assert pulled_off_every_ball(ball_set(case), f) is None
     eq = solve_equilibrium(case, ExternalLoad(fz=1.0))
     assert eq.balls.load_n.sum() > 0
+
+
+@pytest.mark.parametrize("designs", [1, 17])  # one after the other, and side by side in lanes
+def test_a_study_design_pulled_off_every_ball_is_status_2_not_the_iteration_limit(designs):
+    # the compiled batch has no pull-off test before its iterations: a tiny upward load on rows that only push
+    # up creeps after the block to the iteration limit; such designs are then tested and given status 2
+    from lmguide.ballset.batch import BallArrays, solve_equilibrium_batch
+
+    case = two_row_case(interference="2 um")
+    b = ball_set(case)
+    n = b.n
+    arrays = BallArrays(np.broadcast_to(b.position_m, (designs, n, 3)), np.broadcast_to(b.normal0, (designs, n, 2)),
+                        np.tile(b.interference_m, (designs, 1)), np.full((designs, n), b.centre_distance_m),
+                        np.full((designs, n), b.coefficient), np.full(designs, case.ball_diameter))
+    # (1e-9 N lies within the solve's tolerance of the preload's forces, 1e-10 of them: that design converges
+    # at the balls barely touching, the load unresolved, as the single solve's warning says)
+    for fz in (1e-6, 1e-3, 100.0):
+        out = solve_equilibrium_batch(arrays, np.array([0, 0, fz, 0, 0, 0]))
+        assert (out.status == 2).all(), (fz, out.status)
+    assert (solve_equilibrium_batch(arrays, np.array([0, 0, -10.0, 0, 0, 0])).status == 0).all()

@@ -862,4 +862,25 @@ def _solve_batch(balls: BallArrays, load, tol: float, max_iter: int, lanes: bool
     iters = np.zeros(d, dtype=np.int32)
     kernel = _solve_lanes if lanes else _solve_all
     kernel(pos, n0, q0, s, C, D, f, float(tol), UNRESOLVED, int(max_iter), Q, K, P, status, iters)
+    _pulled_off(pos, n0, f, status)
     return BatchEquilibrium(Q, K, P, status, iters)
+
+
+def _pulled_off(pos, n0, f, status) -> None:
+    """Status 2 (no equilibrium) for each design stopped at the iteration limit whose load pulls the block off
+    every ball (:func:`lmguide.ballset.support.pulling_direction`, as the single solve refuses it before
+    iterating): a tiny such load creeps after the block by tiny steps and never runs away. Only the designs at
+    the limit are tested, in Python: there are few."""
+    from .support import pulling_direction
+
+    for j in np.flatnonzero(status == 1):
+        p = pos[j]
+        L = max(float(np.sqrt(np.mean(np.sum(p * p, axis=1)))), 1e-9)  # rotations scaled as support._scale
+        one, zero = np.ones(len(p)), np.zeros(len(p))
+        gy = np.column_stack([one, zero, -p[:, 2] / L, zero, p[:, 0] / L])
+        gz = np.column_stack([zero, one, p[:, 1] / L, -p[:, 0] / L, zero])
+        g = n0[j, :, :1] * gy + n0[j, :, 1:] * gz
+        load = f[j, 1:].copy()
+        load[2:] /= L
+        if pulling_direction(g, load) is not None:
+            status[j] = 2
