@@ -31,7 +31,7 @@ from ..ballset.forces import ball_state, ball_tangents, tangent_stiffness
 from ..ballset.load_bound import inside_load, least_ball_load, refuse_past_hard_limits
 from ..ballset.newton import step_at_rounding
 from ..ballset.resolution import dwarfed_load_warnings, refuse_unresolved
-from ..ballset.support import opening_direction, pulling_direction
+from ..ballset.support import direction_text, opening_direction, pulling_direction
 from ..contact.validity import soft_limits_past
 from ..errors import ConvergenceError, InputError
 from .balls import DOF_NAMES, AxisBalls, axis_balls
@@ -375,9 +375,8 @@ def _openings(ab: AxisBalls) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def _motion_text(q) -> str:
-    names = DOF_NAMES if len(q) == 6 else DOF_NAMES[1:]
-    w = q * q / max(float(q @ q), 1e-300)
-    return " with ".join(f"{'+' if q[j] > 0 else '-'}{names[j]}" for j in np.argsort(w)[::-1] if w[j] >= 0.15)
+    """A motion over the active coordinates in words (:func:`lmguide.ballset.support.direction_text`)."""
+    return direction_text(q, names=DOF_NAMES if len(q) == 6 else DOF_NAMES[1:])
 
 
 def _free_motions(ab: AxisBalls) -> tuple:

@@ -871,16 +871,11 @@ def _pulled_off(pos, n0, f, status) -> None:
     every ball (:func:`lmguide.ballset.support.pulling_direction`, as the single solve refuses it before
     iterating): a tiny such load creeps after the block by tiny steps and never runs away. Only the designs at
     the limit are tested, in Python: there are few."""
-    from .support import pulling_direction
+    from .support import opening_matrix, pulling_direction, rms_radius
 
     for j in np.flatnonzero(status == 1):
-        p = pos[j]
-        L = max(float(np.sqrt(np.mean(np.sum(p * p, axis=1)))), 1e-9)  # rotations scaled as support._scale
-        one, zero = np.ones(len(p)), np.zeros(len(p))
-        gy = np.column_stack([one, zero, -p[:, 2] / L, zero, p[:, 0] / L])
-        gz = np.column_stack([zero, one, p[:, 1] / L, -p[:, 0] / L, zero])
-        g = n0[j, :, :1] * gy + n0[j, :, 1:] * gz
+        L = rms_radius(pos[j])
         load = f[j, 1:].copy()
         load[2:] /= L
-        if pulling_direction(g, load) is not None:
+        if pulling_direction(opening_matrix(pos[j], n0[j], L), load) is not None:
             status[j] = 2

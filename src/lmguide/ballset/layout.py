@@ -72,15 +72,21 @@ class BallSet:
 
         w = u + theta x p (small rotations):  w_y = u_y - p_z rx + p_x rz,  w_z = u_z + p_y rx - p_x ry.
         """
-        p = self.position_m
-        G = np.zeros((self.n, 2, 6))
-        G[:, 0, 1] = 1.0
-        G[:, 0, 3] = -p[:, 2]
-        G[:, 0, 5] = p[:, 0]
-        G[:, 1, 2] = 1.0
-        G[:, 1, 3] = p[:, 1]
-        G[:, 1, 4] = -p[:, 0]
-        return G
+        return lever_map(self.position_m)
+
+
+def lever_map(position_m) -> np.ndarray:
+    """(n, 2, 6) map from the block's motion to the (y, z) displacement of balls at ``position_m`` (n, 3)
+    (:meth:`BallSet.lever`)."""
+    p = np.asarray(position_m, dtype=float)
+    G = np.zeros((len(p), 2, 6))
+    G[:, 0, 1] = 1.0
+    G[:, 0, 3] = -p[:, 2]
+    G[:, 0, 5] = p[:, 0]
+    G[:, 1, 2] = 1.0
+    G[:, 1, 3] = p[:, 1]
+    G[:, 1, 4] = -p[:, 0]
+    return G
 
 
 def ball_set(case: Case) -> BallSet:

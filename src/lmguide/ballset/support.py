@@ -37,6 +37,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..errors import InputError
+from .layout import lever_map
 
 __all__ = ["MechanismError", "check_row_set", "pulled_off_every_ball", "unopposed_direction", "pulling_direction",
            "opening_direction", "unsupported_directions", "direction_text",
@@ -60,24 +61,37 @@ class MechanismError(InputError):
 
 
 def _scale(balls) -> float:
-    p = balls.position_m
+    return rms_radius(balls.position_m)
+
+
+def rms_radius(position_m) -> float:
+    """The rms distance of balls at ``position_m`` (n, 3) from the mass centre [m] (at least 1 nm): the length
+    by which rotations are scaled to compare with translations."""
+    p = np.asarray(position_m, dtype=float)
     return float(max(np.sqrt(np.mean(np.sum(p * p, axis=1))), 1e-9))
 
 
 def _opening_matrix(balls, L: float) -> np.ndarray:
     """(n, 5) rows g_i over (y, z, L rx, L ry, L rz)."""
-    G = balls.lever()[:, :, 1:]  # (n, 2, 5) over y z rx ry rz
-    g = np.einsum("nk,nkj->nj", balls.normal0, G)
+    return opening_matrix(balls.position_m, balls.normal0, L)
+
+
+def opening_matrix(position_m, normal0, L: float) -> np.ndarray:
+    """(n, 5) gap openings ``g_i`` of balls at ``position_m`` (n, 3) with nominal normals ``normal0`` (n, 2) per
+    unit block motion over (y, z, L rx, L ry, L rz)."""
+    G = lever_map(position_m)[:, :, 1:]  # (n, 2, 5) over y z rx ry rz
+    g = np.einsum("nk,nkj->nj", np.asarray(normal0, dtype=float), G)
     g[:, 2:] /= L
     return g
 
 
-def direction_text(vector, share: float = 0.15) -> str:
-    """A 5-vector (y, z, L rx, L ry, L rz) in words: its coordinates with a share above ``share``, signed."""
+def direction_text(vector, share: float = 0.15, names=_NAMES) -> str:
+    """A 5-vector (y, z, L rx, L ry, L rz) in words (or one over ``names``): its coordinates with a share above
+    ``share``, signed."""
     v = np.asarray(vector, dtype=float)
     w = v * v / max(float(np.sum(v * v)), 1e-300)
     order = np.argsort(w)[::-1]
-    parts = [f"{'+' if v[j] > 0 else '-'}{_NAMES[j]}" for j in order if w[j] >= share]
+    parts = [f"{'+' if v[j] > 0 else '-'}{names[j]}" for j in order if w[j] >= share]
     return " with ".join(parts) if parts else "-"
 
 
@@ -181,9 +195,10 @@ def pulling_direction(g, f):
     (``f = -sum lambda_i g_i``, ``lambda_i >= 0``), which a non-negative least-squares fit (Lawson and Hanson
     1974) proves at once for most loads; otherwise the linear programme ``max t  s.t.  g_i q >= t, f . q >= t,
     |q_j| <= 1`` (HiGHS) decides: ``t > 0`` gives the direction. No direction opens every gap strictly
-    (:func:`opening_direction` None) where the rows push against each other, and then nothing is refused."""
+    (:func:`opening_direction` None) where the rows push against each other, and then nothing is refused:
+    callers that know it (the solves) skip the test there."""
     f = np.asarray(f, dtype=float)
-    if not np.any(f) or opening_direction(g) is None:
+    if not np.any(f):
         return None
     from scipy.optimize import linprog, nnls
 

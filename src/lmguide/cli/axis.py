@@ -37,7 +37,7 @@ def _vector_text(v) -> str:
                      + [f"{n} {num(x)} urad" for n, x in zip(_DOF[3:], v[3:])])
 
 
-def _unused_fields(case) -> tuple[str, ...]:
+def _rail_warnings(case) -> tuple[str, ...]:
     """The warnings of the case's rails: fields read but not used (beam-rail fields of a rigid rail) and
     implausibly fine bolt pitches (:func:`lmguide.case.sections.axis.rail_warnings`)."""
     from ..case.sections.axis import rail_warnings
@@ -229,7 +229,7 @@ def axis_equilibrium_command(case, *, console, load_case: Optional[str], point: 
     if plot is not None:
         save_figure(st.plot().figure, plot, force)
     defl = st.deflection_at(point)
-    warnings = _unused_fields(case) + st.warnings + (ch.warnings if ch is not None else ())
+    warnings = _rail_warnings(case) + st.warnings + (ch.warnings if ch is not None else ())
     print_warnings(warnings)
     if json_out:
         d = st.to_dict()
@@ -323,7 +323,7 @@ def axis_modal_command(case, *, console, load_case: Optional[str], springs: str,
         from ..plotting.axis import plot_axis_modes
 
         save_figure(plot_axis_modes(res, axis, case, st.load_case).figure, plot, force)
-    warnings = _unused_fields(case) + st.warnings
+    warnings = _rail_warnings(case) + st.warnings
     print_warnings(warnings)
     ran = ("--model all on an axis case: the rigid table alone (the closed form describes one carriage; the solid "
            "table runs with --model solid and [axis.solid_table])") if model == "all" else None
